@@ -1,0 +1,125 @@
+"""The data that flows through the loop: world frame is SUMO's (x east, y north, metres).
+
+Angles are radians, counter-clockwise from east (``heading_rad``). SUMO's degrees are converted
+only in :mod:`metdrive_sumo.world.sumo`. Ego frame: x forward, y left.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+class Command(enum.IntEnum):
+    """High-level route command, numbered as CARLA's RoadOption."""
+
+    LEFT = 1
+    RIGHT = 2
+    STRAIGHT = 3
+    LANE_FOLLOW = 4
+
+
+class ActorKind(enum.IntEnum):
+    VEHICLE = 0
+    PEDESTRIAN = 1
+    BICYCLE = 2
+
+
+@dataclass(frozen=True)
+class Control:
+    """Driver inputs: steer in [-1, 1] (positive = left), throttle and brake in [0, 1]."""
+
+    steer: float = 0.0
+    throttle: float = 0.0
+    brake: float = 0.0
+
+
+@dataclass(frozen=True)
+class EgoState:
+    """Ego pose at the box centre, with the last applied driver inputs."""
+
+    x_m: float
+    y_m: float
+    heading_rad: float
+    speed_mps: float
+    steer_angle_rad: float = 0.0
+    steer: float = 0.0
+    throttle: float = 0.0
+    brake: float = 0.0
+    length_m: float = 4.6
+    width_m: float = 1.9
+    height_m: float = 1.5
+
+
+@dataclass(frozen=True)
+class Actors:
+    """Every actor near the ego as parallel arrays (N rows). Poses are box centres."""
+
+    ids: tuple[str, ...]
+    kind: np.ndarray  # (N,) int8, ActorKind
+    xy_m: np.ndarray  # (N, 2) float64
+    heading_rad: np.ndarray  # (N,)
+    length_m: np.ndarray  # (N,)
+    width_m: np.ndarray  # (N,)
+    height_m: np.ndarray  # (N,)
+    speed_mps: np.ndarray  # (N,)
+    color_rgb: np.ndarray  # (N, 3) uint8
+
+    @staticmethod
+    def empty() -> Actors:
+        z = np.zeros(0)
+        return Actors((), np.zeros(0, np.int8), np.zeros((0, 2)), z, z, z, z, z, np.zeros((0, 3), np.uint8))
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+
+@dataclass(frozen=True)
+class LightInfo:
+    """The traffic light governing the ego's next junction on its route, if any."""
+
+    tls_id: str
+    link_index: int
+    state: str  # SUMO letter: 'r', 'y', 'g', 'G', 'o', 'O', 'u', 's'
+    distance_m: float  # along the route from the ego to the stop line
+
+    @property
+    def is_red(self) -> bool:
+        return self.state in "rRu"
+
+    @property
+    def is_yellow(self) -> bool:
+        return self.state in "yY"
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """The world at one simulation instant, as the sensors, agents and criteria see it."""
+
+    time_s: float
+    ego: EgoState
+    actors: Actors
+    tls_states: dict[str, str]  # traffic light id -> SUMO state string, one letter per link
+    ego_light: LightInfo | None = None
+    route_index: int = 0  # index of the dense route point nearest the ego
+    ego_lane_id: str = ""  # SUMO lane the ego is on ("" if off-road)
+
+
+@dataclass(frozen=True)
+class Route:
+    """A route through the net: SUMO edges, dense 1 m points and sparse target points."""
+
+    edges: tuple[str, ...]
+    points_xy_m: np.ndarray  # (N, 2) 1 m apart along the lane centre lines
+    heading_rad: np.ndarray  # (N,)
+    lane_ids: tuple[str, ...]  # (N,) lane (incl. internal junction lanes) of each point
+    commands: np.ndarray  # (N,) int8, Command of each point
+    target_xy_m: np.ndarray  # (M, 2) sparse target points, the last one is the goal
+    target_commands: np.ndarray  # (M,) int8
+    target_point_index: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # (M,) dense index
+
+    @property
+    def length_m(self) -> float:
+        return float(len(self.points_xy_m) - 1)
