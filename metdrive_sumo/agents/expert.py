@@ -21,8 +21,8 @@ from metdrive_sumo.world.ego import EgoParams
 class ExpertConfig:
     cruise_speed_mps: float = 9.0
     max_lateral_accel_mps2: float = 2.0
+    max_accel_mps2: float = 1.5
     comfortable_decel_mps2: float = 2.5
-    speed_gain_per_s: float = 1.5
     stop_margin_m: float = 1.5  # front bumper to stop line when waiting at a light
     standstill_gap_m: float = 4.0  # bumper to bumper behind a stopped actor
     time_gap_s: float = 1.2
@@ -33,8 +33,9 @@ class ExpertConfig:
     forecast_road_s: float = 1.0
     forecast_step_s: float = 0.25
     conflict_window_s: float = 2.0
-    min_lookahead_m: float = 4.0
-    lookahead_per_mps: float = 0.7
+    min_lookahead_m: float = 3.0
+    lookahead_per_mps: float = 0.4
+    junction_exit_room_m: float = 2.0  # free room behind the junction exit needed before entering
 
 
 class ExpertAgent:
@@ -56,12 +57,13 @@ class ExpertAgent:
         curve_speed = np.sqrt(self.config.max_lateral_accel_mps2 / np.maximum(curvature, 1e-4))
         self._speed_cap_mps = np.minimum(self._speed_cap_mps, curve_speed)
         self._near_junction = np.convolve(route.commands != Command.LANE_FOLLOW, np.ones(41), mode="same") > 0
-        self._committed_yellow: tuple[str, int] | None = None
+        self._yellow_decisions: dict[tuple[str, int], bool] = {}  # light -> stop for this yellow
+        inside = np.array([lane.startswith(":") for lane in route.lane_ids] + [False])
+        changes = np.flatnonzero(np.diff(np.concatenate([[False], inside]).astype(np.int8)))
+        self._junctions = changes.reshape(-1, 2)  # [entry, exit) dense indices of each junction crossing
 
     def act(self, snapshot: Snapshot) -> Control:
-        steer = self._steer(snapshot)
-        target_speed_mps = self.target_speed(snapshot)
-        return self._speed_control(snapshot.ego.speed_mps, target_speed_mps, steer)
+        return self._pedals(snapshot.ego.speed_mps, self.acceleration(snapshot), self._steer(snapshot))
 
     def _steer(self, snapshot: Snapshot) -> float:
         """Pure pursuit from the rear axle to a route point a speed-dependent distance ahead."""
@@ -77,42 +79,60 @@ class ExpertAgent:
         steer_rad = math.atan2(2.0 * p.wheelbase_m * math.sin(alpha), distance_m)
         return float(np.clip(steer_rad / p.max_steer_rad, -1.0, 1.0))
 
-    def target_speed(self, snapshot: Snapshot) -> float:
-        """The highest speed from which every stop and slow-down ahead is still comfortable."""
+    def acceleration(self, snapshot: Snapshot) -> float:
+        """Intelligent-driver-model acceleration: towards the speed cap ahead, behind every stop ahead."""
         c, ego = self.config, snapshot.ego
+        speed_mps = ego.speed_mps
         front_index = snapshot.route_index + int(round(ego.length_m / 2))
-        horizon_m = int(max(40.0, ego.speed_mps**2 / (2 * c.comfortable_decel_mps2) + 30.0))
+        horizon_m = int(max(40.0, speed_mps**2 / (2 * c.comfortable_decel_mps2) + 30.0))
         ahead = slice(front_index, min(front_index + horizon_m, len(self.route.points_xy_m)))
         caps = self._speed_cap_mps[ahead]
         if len(caps) == 0:
-            return 0.0
+            return -c.comfortable_decel_mps2
         distance_m = np.arange(len(caps), dtype=np.float64)
-        speed = float(np.min(np.sqrt(caps**2 + 2 * c.comfortable_decel_mps2 * distance_m)))
-        remaining_m = len(self.route.points_xy_m) - 1 - front_index
-        speed = min(speed, self._stop_speed(remaining_m + 2.0))
-        light_stop_m = self._light_stop_distance(snapshot)
-        if light_stop_m is not None:
-            speed = min(speed, self._stop_speed(light_stop_m))
+        desired_mps = max(float(np.min(np.sqrt(caps**2 + 2 * c.comfortable_decel_mps2 * distance_m))), 0.5)
+        free_road = 1.0 - (speed_mps / desired_mps) ** 4
+        # (gap to the stop point, its speed, time gap, standstill gap)
+        stops = [(len(self.route.points_xy_m) - 1.0 - front_index, 0.0, 0.0, 0.5)]
+        light_distance_m = self._light_stop_distance(snapshot)
+        if light_distance_m is not None:
+            stops.append((light_distance_m, 0.0, 0.0, c.stop_margin_m))
         for gap_m, actor_speed_mps in self._obstacles(snapshot, front_index, ahead.stop - front_index):
-            headway_m = c.standstill_gap_m + c.time_gap_s * actor_speed_mps
-            speed = min(speed, math.sqrt(max(0.0, actor_speed_mps**2
-                                             + 2 * c.comfortable_decel_mps2 * (gap_m - headway_m))))
-        return speed
-
-    def _stop_speed(self, distance_m: float) -> float:
-        return math.sqrt(max(0.0, 2 * self.config.comfortable_decel_mps2 * distance_m))
+            stops.append((gap_m, actor_speed_mps, c.time_gap_s, c.standstill_gap_m))
+            entry_m = self._blocked_junction_entry(front_index, gap_m, actor_speed_mps, ego.length_m)
+            if entry_m is not None:
+                stops.append((entry_m, 0.0, 0.0, c.stop_margin_m))
+        interaction = 0.0
+        for gap_m, stop_speed_mps, time_gap_s, standstill_m in stops:
+            wanted_gap_m = standstill_m + max(0.0, speed_mps * time_gap_s + speed_mps * (speed_mps - stop_speed_mps)
+                                              / (2 * math.sqrt(c.max_accel_mps2 * c.comfortable_decel_mps2)))
+            interaction = max(interaction, (wanted_gap_m / max(gap_m, 0.1)) ** 2)
+        return c.max_accel_mps2 * (free_road - interaction)
 
     def _light_stop_distance(self, snapshot: Snapshot) -> float | None:
+        """Distance to a stop line the ego must stop at: red, or yellow first seen where stopping is comfortable."""
         light, c = snapshot.ego_light, self.config
         if light is None or light.distance_m < 0.0:
             return None
         key = (light.tls_id, light.link_index)
-        if light.is_yellow and self._committed_yellow != key:
-            needed_decel = snapshot.ego.speed_mps**2 / (2 * max(light.distance_m, 0.1))
-            if needed_decel > c.yellow_max_decel_mps2:
-                self._committed_yellow = key
-        if light.is_red or (light.is_yellow and self._committed_yellow != key):
-            return max(0.0, light.distance_m - c.stop_margin_m)
+        if light.is_yellow and key not in self._yellow_decisions:
+            needed_decel = snapshot.ego.speed_mps**2 / (2 * max(light.distance_m - c.stop_margin_m, 0.1))
+            self._yellow_decisions[key] = needed_decel <= c.yellow_max_decel_mps2
+        if not light.is_yellow:
+            self._yellow_decisions.pop(key, None)
+        if light.is_red or (light.is_yellow and self._yellow_decisions[key]):
+            return light.distance_m
+        return None
+
+    def _blocked_junction_entry(self, front_index: int, gap_m: float, actor_speed_mps: float,
+                                length_m: float) -> float | None:
+        """Distance to the next junction entry if a slow actor beyond it leaves no room to clear the junction."""
+        if actor_speed_mps > 2.0:
+            return None
+        for entry, exit_ in self._junctions:
+            if entry >= front_index:
+                needed_m = exit_ - front_index + length_m + self.config.junction_exit_room_m
+                return float(entry - front_index) if gap_m < needed_m else None
         return None
 
     def _obstacles(self, snapshot: Snapshot, front_index: int, horizon_m: int) -> list[tuple[float, float]]:
@@ -148,6 +168,7 @@ class ExpertAgent:
         nearest_distance = np.take_along_axis(distances, nearest_point[..., None], axis=2)[..., 0]
         inside = nearest_distance < half_width_m[idx, None]
         ego_speed_mps = max(ego.speed_mps, 3.0)
+        in_junction = self.route.lane_ids[min(front_index, len(self.route.lane_ids) - 1)].startswith(":")
         for row, actor in enumerate(idx):
             hits = np.flatnonzero(inside[row])
             if len(hits) == 0:
@@ -157,6 +178,8 @@ class ExpertAgent:
                 along = float(direction[row] @ forward)
                 obstacles.append((float(gap_m), max(0.0, float(speed_mps[row]) * along)))
                 continue
+            if in_junction and not is_pedestrian[actor]:
+                continue  # once inside, clearing the junction beats stopping in a crossing lane
             entry_m = float(nearest_point[row, hits].min())
             ego_arrival_s = entry_m / ego_speed_mps
             enter_s, leave_s = times_s[hits[0]], times_s[hits[-1]]
@@ -164,12 +187,13 @@ class ExpertAgent:
                 obstacles.append((entry_m - actors.length_m[actor] / 2, 0.0))
         return obstacles
 
-    def _speed_control(self, speed_mps: float, target_speed_mps: float, steer: float) -> Control:
-        p, c = self.ego_params, self.config
-        if target_speed_mps < 0.2 and speed_mps < 0.5:
+    def _pedals(self, speed_mps: float, accel_mps2: float, steer: float) -> Control:
+        """Throttle or brake that gives the wanted acceleration on the ego's bicycle model."""
+        p = self.ego_params
+        if speed_mps < 0.3 and accel_mps2 < 0.0:
             return Control(steer=steer, brake=0.6)
-        accel_mps2 = c.speed_gain_per_s * (target_speed_mps - speed_mps)
         if accel_mps2 >= -p.coast_decel_mps2:
-            drive = p.max_accel_mps2 * max(0.05, 1.0 - speed_mps / p.max_speed_mps)
-            return Control(steer=steer, throttle=float(np.clip((accel_mps2 + p.coast_decel_mps2) / drive, 0.0, 1.0)))
-        return Control(steer=steer, brake=float(np.clip(-accel_mps2 / p.max_brake_mps2, 0.0, 1.0)))
+            drive_mps2 = p.max_accel_mps2 * max(0.05, 1.0 - speed_mps / p.max_speed_mps)
+            throttle = (accel_mps2 + p.coast_decel_mps2) / drive_mps2
+            return Control(steer=steer, throttle=float(np.clip(throttle, 0.0, 1.0)))
+        return Control(steer=steer, brake=float(np.clip(-(accel_mps2 + p.coast_decel_mps2) / p.max_brake_mps2, 0.0, 1.0)))

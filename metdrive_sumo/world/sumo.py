@@ -16,6 +16,7 @@ import libsumo
 import numpy as np
 import sumolib
 
+from metdrive_sumo.sensors.geometry import TownGeometry
 from metdrive_sumo.types import Actors, ActorKind, Control, EgoState, LightInfo, Route, Snapshot
 from metdrive_sumo.world.ego import BicycleModel, EgoParams
 from metdrive_sumo.world.route import nearest_index
@@ -87,6 +88,7 @@ class SumoWorld:
         self._population = population
         self._ego_params = ego_params
         self.signals = route_signals(net, route)
+        self.static_obstacles = TownGeometry.from_net(net_path).light_poles_boxes()
         self.tls_ids = tuple(tls.getID() for tls in net.getTrafficLights())
         self._steps_per_maintain = max(1, round(config.maintain_every_s / config.step_length_s))
         self._step_count = 0
@@ -101,13 +103,15 @@ class SumoWorld:
         self.traffic = Traffic(self.net, self._population, np.random.default_rng(self.seed))
         self._add_ego()
         self.traffic.spawn_initial()
-        libsumo.vehicle.subscribeContext(EGO_ID, libsumo.CMD_GET_VEHICLE_VARIABLE, self.config.context_radius_m,
-                                         [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_TYPE])
-        libsumo.vehicle.subscribeContext(EGO_ID, libsumo.CMD_GET_PERSON_VARIABLE, self.config.context_radius_m,
-                                         [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_TYPE])
+        self._subscribe_context()
         self._snapshot = self.step(Control(brake=1.0))
         self._clear_around_ego()
         return self
+
+    def _subscribe_context(self) -> None:
+        variables = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_TYPE]
+        for domain in (libsumo.CMD_GET_VEHICLE_VARIABLE, libsumo.CMD_GET_PERSON_VARIABLE):
+            libsumo.vehicle.subscribeContext(EGO_ID, domain, self.config.context_radius_m, variables)
 
     def __exit__(self, *exc: object) -> None:
         if self._running:
@@ -132,11 +136,14 @@ class SumoWorld:
         self.ego = BicycleModel(EgoState(float(x_m), float(y_m), float(self.route.heading_rad[start]), 0.0),
                                 self._ego_params)
         libsumo.route.add("ego_route", list(self.route.edges))
+        self._insert_ego_vehicle()
+        self._route_index = start
+        self._push_ego()
+
+    def _insert_ego_vehicle(self) -> None:
         libsumo.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE.type_id, depart="now", departSpeed="0")
         libsumo.vehicle.setSpeedMode(EGO_ID, 0)
         libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
-        self._route_index = start
-        self._push_ego()
 
     def _push_ego(self) -> None:
         s = self.ego.state
@@ -165,6 +172,10 @@ class SumoWorld:
         started_s = time.perf_counter()
         libsumo.simulationStep()
         self.sumo_step_wall_s += time.perf_counter() - started_s
+        if EGO_ID in libsumo.simulation.getArrivedIDList():  # SUMO ended its SUMO-side trip: the ego drives on
+            self._insert_ego_vehicle()
+            self._push_ego()
+            self._subscribe_context()
         self._step_count += 1
         if self._step_count % self._steps_per_maintain == 0:
             self.traffic.maintain()

@@ -16,6 +16,8 @@ import sumolib
 from metdrive_sumo.types import ActorKind
 
 DENSITIES = ("empty", "light", "dense")
+MAX_VEHICLES = 200  # keeps the big towns many times faster than real time
+MAX_PEDESTRIANS = 120
 
 
 @dataclass(frozen=True)
@@ -66,7 +68,8 @@ def population_for(net: sumolib.net.Net, density: str) -> Population:
                 driving_km += lane.getLength() / 1000.0
             elif lane.allows("pedestrian"):
                 sidewalk_km += lane.getLength() / 1000.0
-    return Population(round(vehicles_per_lane_km * driving_km), round(pedestrians_per_sidewalk_km * sidewalk_km))
+    vehicles = min(round(vehicles_per_lane_km * driving_km), MAX_VEHICLES)
+    return Population(vehicles, min(round(pedestrians_per_sidewalk_km * sidewalk_km), MAX_PEDESTRIANS))
 
 
 class Traffic:
@@ -113,7 +116,10 @@ class Traffic:
         vtype = VEHICLE_TYPES[int(self._rng.choice(len(VEHICLE_TYPES), p=self._shares))]
         for _ in range(10):
             start, goal = self._random_road_edge(), self._random_road_edge()
-            route = libsumo.simulation.findRoute(start, goal, vType=vtype.type_id)
+            try:
+                route = libsumo.simulation.findRoute(start, goal, vType=vtype.type_id)
+            except libsumo.TraCIException:  # the type may not use these edges (bicycles on highways)
+                continue
             if len(route.edges) >= 2:
                 break
         else:

@@ -1,0 +1,153 @@
+"""`metdrive-sumo`: the command line. Bad input ends with one error line and exit code 2."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import NoReturn, Sequence
+
+from rich.console import Console
+from rich.table import Table
+
+from metdrive_sumo.agents.registry import AGENTS
+from metdrive_sumo.evaluation.scoring import RouteRecord
+from metdrive_sumo.world.traffic import DENSITIES
+
+console = Console(soft_wrap=True)
+
+
+class UsageError(ValueError):
+    """A bad command line."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(f"{self.prog}: {message}")
+
+
+def _positive_float(text: str) -> float:
+    value = float(text)
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be positive, got {text}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="metdrive-sumo", description=__doc__)
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    run = commands.add_parser("run", help="drive one route and score it as the CARLA leaderboard")
+    run.add_argument("--net", required=True, help="town name (see `nets list`) or a .net.xml / .xodr path")
+    run.add_argument("--agent", default="expert", choices=AGENTS, help="who drives")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M",
+                     help="length of the random route in metres")
+    run.add_argument("--edges", nargs="+", metavar="EDGE", help="drive through these edges instead")
+    run.add_argument("--traffic", choices=DENSITIES, default="dense")
+    run.add_argument("--out", type=Path, default=None, help="results folder (default runs/<net>-seed<S>)")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    evaluate = commands.add_parser("eval", help="many seeded random routes per net, in parallel workers")
+    evaluate.add_argument("--nets", nargs="+", required=True, metavar="NET")
+    evaluate.add_argument("--agent", default="expert", choices=AGENTS)
+    evaluate.add_argument("--routes", type=int, default=10, help="routes per net")
+    evaluate.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M")
+    evaluate.add_argument("--traffic", choices=DENSITIES, default="dense")
+    evaluate.add_argument("--seed", type=int, default=0, help="route i of a net uses seed S+i")
+    evaluate.add_argument("--workers", type=int, default=2)
+    evaluate.add_argument("--out", type=Path, default=Path("runs/eval"))
+
+    nets = commands.add_parser("nets", help="the SUMO towns")
+    nets_commands = nets.add_subparsers(dest="nets_command", required=True, parser_class=_Parser)
+    nets_commands.add_parser("list", help="name, size, junctions, lights, lane-km of every town")
+    build = nets_commands.add_parser("build", help="build (or reuse the cached) town nets")
+    build.add_argument("names", nargs="*", help="towns to build (default: all)")
+    return parser
+
+
+def _run(args: argparse.Namespace) -> None:
+    from metdrive_sumo.agents.registry import make_agent
+    from metdrive_sumo.evaluation.progress import ProgressBar
+    from metdrive_sumo.evaluation.results import append_record
+    from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+
+    job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
+                   traffic=args.traffic)
+    agent = make_agent(args.agent)
+    context = prepare(job)
+    out_path = (args.out or Path("runs") / f"{_net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
+    console.print(f"{args.net}: route of {context.route.length_m:.0f} m, {args.traffic} traffic, seed {args.seed}, "
+                  f"agent {args.agent}")
+    record = run_route(job, agent, [] if args.quiet else [ProgressBar()], context)
+    out_path.unlink(missing_ok=True)
+    append_record(out_path, record, total_routes=1)
+    _print_record(record)
+    console.print(f"results: {out_path}")
+
+
+def _print_record(record: RouteRecord) -> None:
+    s = record.scores
+    infractions = ", ".join(f"{key} {len(texts)}" for key, texts in record.infractions.items() if texts) or "none"
+    console.print(f"[bold]{record.route_id}: {record.status}[/]  DS {s.score_composed:.2f}  RC {s.score_route:.2f}  "
+                  f"IS {s.score_penalty:.3f}  infractions: {infractions}  "
+                  f"({record.duration_game_s:.0f} s simulated in {record.duration_system_s:.1f} s)")
+
+
+def _eval(args: argparse.Namespace) -> None:
+    from metdrive_sumo.evaluation.results import read_results
+    from metdrive_sumo.evaluation.scoring import global_record
+    from metdrive_sumo.evaluation.suite import random_route_jobs, run_jobs
+
+    jobs = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed)
+    console.print(f"{len(jobs)} routes of >= {args.route_length:.0f} m on {', '.join(args.nets)}, {args.traffic} "
+                  f"traffic, agent {args.agent}, {args.workers} workers")
+    paths = run_jobs(jobs, args.agent, args.out, args.workers, lambda job, record: _print_record(record))
+    table = Table("net", "routes", "DS", "RC", "IS", "collisions", "red lights", "blocked/timeout/deviation")
+    for net, path in paths.items():
+        records = read_results(path).records
+        summary = global_record(records)
+        count = lambda *keys: sum(len(r.infractions[k]) for r in records for k in keys)  # noqa: E731
+        table.add_row(net, str(len(records)), f"{summary.scores.score_composed:.1f}",
+                      f"{summary.scores.score_route:.1f}", f"{summary.scores.score_penalty:.3f}",
+                      str(count("collisions_vehicle", "collisions_pedestrian", "collisions_layout")),
+                      str(count("red_light")), str(count("vehicle_blocked", "route_timeout", "route_dev")))
+    console.print(table)
+    console.print(f"results: {args.out}")
+
+
+def _net_label(net: str) -> str:
+    return Path(net).name.removesuffix(".xml").removesuffix(".net").removesuffix(".xodr")
+
+
+def _nets(args: argparse.Namespace) -> None:
+    from metdrive_sumo.world.towns import TOWNS, build_town, town_info
+
+    if args.nets_command == "build":
+        for name in args.names or TOWNS:
+            console.print(f"{name}: {build_town(name)}")
+        return
+    table = Table("town", "size (m)", "junctions", "lights", "crossings", "lane-km", "max lanes")
+    for name in TOWNS:
+        info = town_info(name)
+        table.add_row(name, f"{info.size_x_m:.0f} x {info.size_y_m:.0f}", str(info.junctions),
+                      str(info.traffic_lights), str(info.crossings), f"{info.lane_km:.1f}",
+                      str(info.max_driving_lanes))
+    console.print(table)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    try:
+        args = build_parser().parse_args(argv)
+        {"run": _run, "eval": _eval, "nets": _nets}[args.command](args)
+    except (ValueError, OSError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
