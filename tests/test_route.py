@@ -203,7 +203,9 @@ def test_route_lane_ids(nets: dict[str, sumolib.net.Net]) -> None:
     straight_vias = {c.getViaLaneID() for c in net.getEdge("B0B1").getConnections(net.getEdge("B1B2"))}
     assert len(straight_vias) == 2 and straight_vias <= lanes
     left_vias = {c.getViaLaneID() for c in net.getEdge("B0B1").getConnections(net.getEdge("B1A1"))}
-    assert not left_vias & lanes
+    assert left_vias <= lanes  # inside a crossed junction every car lane counts, as CARLA does not judge there
+    assert not {lane.getID() for lane in net.getEdge("B1B0").getLanes()} & lanes  # the opposite direction
+    assert not any(lane.startswith(":B2_") for lane in lanes)  # a junction the route does not cross
     assert set(route.lane_ids) <= lanes
 
 

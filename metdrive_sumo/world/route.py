@@ -43,8 +43,16 @@ class RouteError(ValueError):
 # ---------------------------------------------------------------- the road graph for cars
 
 
+MAX_TURN_RAD = math.radians(135.0)  # sharper turns are hairpins no car takes in one sweep
+
+
 def _is_u_turn(edge: Edge, to_edge: Edge) -> bool:
-    return edge.getFromNode() is to_edge.getToNode() and edge.getToNode() is to_edge.getFromNode()
+    if edge.getFromNode() is to_edge.getToNode() and edge.getToNode() is to_edge.getFromNode():
+        return True
+    (ax, ay), (bx, by) = edge.getShape()[-2:]
+    (cx, cy), (dx, dy) = to_edge.getShape()[:2]
+    turn_rad = math.atan2(dy - cy, dx - cx) - math.atan2(by - ay, bx - ax)
+    return abs(math.atan2(math.sin(turn_rad), math.cos(turn_rad))) > MAX_TURN_RAD
 
 
 def _connections(edge: Edge, to_edge: Edge) -> list[Connection]:
@@ -359,10 +367,13 @@ def to_ego_frame(points_xy_m: np.ndarray, ego_xy_m: np.ndarray, heading_rad: flo
 
 
 def route_lane_ids(net: Net, route: Route) -> frozenset[str]:
-    """Lanes counted as on route: every car lane of the route's edges and the internal lanes of
-    every car connection between consecutive route edges."""
+    """Lanes counted as on route: every car lane of the route's edges and every car lane inside the
+    junctions it crosses (SUMO may place the ego on any overlapping internal lane; CARLA does not
+    judge lanes inside junctions either)."""
     edges = [net.getEdge(edge_id) for edge_id in route.edges]
     lanes = {lane.getID() for edge in edges for lane in edge.getLanes() if lane.allows(VCLASS)}
-    for edge, to_edge in pairwise(edges):
-        lanes.update(via.getID() for c in _connections(edge, to_edge) for via in _via_lanes(net, c))
+    crossed = {edge.getToNode().getID() for edge in edges[:-1]}
+    for edge in net.getEdges(withInternal=True):
+        if edge.getFunction() == "internal" and edge.getID()[1:].rsplit("_", 1)[0] in crossed:
+            lanes.update(lane.getID() for lane in edge.getLanes() if lane.allows(VCLASS))
     return frozenset(lanes | set(route.lane_ids))

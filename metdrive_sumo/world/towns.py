@@ -25,6 +25,7 @@ NETWORKS_DIR = Path(__file__).resolve().parents[2] / "networks"
 TOWN_OPTIONS: tuple[str, ...] = (
     "--no-turnarounds", "true",
     "--junctions.corner-detail", "5",
+    "--default.junctions.radius", "8",
     "--crossings.guess", "true",
     "--tls.default-type", "static",
     "--tls.layout", "incoming",

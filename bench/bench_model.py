@@ -1,0 +1,103 @@
+"""Model speed on this CPU: batch-1 forward (lite, paper; 1 and 2 threads), lite training throughput,
+and the cost of a full training step relative to a forward pass alone.
+
+Each measurement runs in a fresh interpreter (thread pools are not re-sized mid-process) and
+reports the best of several repeats, so other load on a shared machine inflates it least.
+
+    /work/venv/bin/python bench/bench_model.py [--train-batch 32]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from metdrive_sumo.model import build_model  # noqa: E402
+
+
+def synthetic_batch(model: torch.nn.Module, batch: int) -> dict[str, torch.Tensor]:
+    c = model.config
+    generator = torch.Generator().manual_seed(0)
+    return {
+        "image": torch.rand(batch, 3, *c.image_hw, generator=generator),
+        "bev": torch.rand(batch, c.bev_channels, *c.bev_hw, generator=generator),
+        "history": torch.rand(batch, c.history_len, 5, generator=generator),
+        "target_point": torch.rand(batch, 2, generator=generator) * 20,
+        "speed_mps": torch.rand(batch, generator=generator) * 8,
+        "waypoints": torch.rand(batch, c.num_waypoints, 2, generator=generator) * 8,
+    }
+
+
+def best_seconds(run, calls: int, repeats: int) -> float:
+    run()
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.perf_counter()
+        for _ in range(calls):
+            run()
+        best = min(best, (time.perf_counter() - start) / calls)
+    return best
+
+
+def measure(preset: str, threads: int, batch: int, train: bool) -> dict[str, float]:
+    """Runs in the worker process: seconds per forward (and per training step when ``train``)."""
+    torch.set_num_threads(threads)
+    torch.manual_seed(0)
+    model = build_model(preset, "metdrive")
+    inputs = synthetic_batch(model, batch)
+    calls, repeats = (20, 5) if preset == "lite" and batch == 1 else (2, 3)
+    model.eval()
+    with torch.inference_mode():
+        result = {"forward_s": best_seconds(lambda: model(inputs), calls, repeats)}
+    if train:
+        model.train()
+        optimizer = torch.optim.AdamW(model.parameters(), lr=1e-4)
+
+        def step() -> None:
+            optimizer.zero_grad(set_to_none=True)
+            model.loss(inputs)["loss"].backward()
+            optimizer.step()
+
+        result["train_step_s"] = best_seconds(step, 2, 3)
+    return result
+
+
+def in_subprocess(preset: str, threads: int, batch: int, train: bool) -> dict[str, float]:
+    command = [sys.executable, __file__, "--worker", preset, str(threads), str(batch), str(int(train))]
+    output = subprocess.run(command, check=True, capture_output=True, text=True).stdout
+    return json.loads(output.strip().splitlines()[-1])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--train-batch", type=int, default=32)
+    parser.add_argument("--worker", nargs=4, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.worker:
+        preset, threads, batch, train = args.worker
+        print(json.dumps(measure(preset, int(threads), int(batch), bool(int(train)))))
+        return
+
+    print(f"torch {torch.__version__}, METDrive (variant metdrive), synthetic inputs, best of repeats")
+    print("\nbatch-1 forward (eval, inference_mode)")
+    for preset in ("lite", "paper"):
+        for threads in (1, 2):
+            seconds = in_subprocess(preset, threads, 1, False)["forward_s"]
+            print(f"  {preset:5s} threads={threads}: {seconds * 1e3:8.1f} ms  = {1 / seconds:7.1f} forward/s")
+    print(f"\nlite training (batch {args.train_batch}, L1 + TG, AdamW step)")
+    for threads in (1, 2):
+        result = in_subprocess("lite", threads, args.train_batch, True)
+        step_s, forward_s = result["train_step_s"], result["forward_s"]
+        print(f"  threads={threads}: {args.train_batch / step_s:6.1f} samples/s  step {step_s * 1e3:6.0f} ms, "
+              f"forward alone {forward_s * 1e3:5.0f} ms  -> step / forward = {step_s / forward_s:4.2f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,141 @@
+"""TransFuser's waypoint-following controller: two PIDs, its brake rules, and the creep rule.
+
+Per call (one policy step, ``step_dt_s`` apart), with waypoints in the ego frame (x forward,
+y left, metres, ``waypoint_dt_s`` apart):
+
+- desired speed = ‖wp0 − wp1‖ / waypoint_dt_s (TransFuser: 2·‖wp0 − wp1‖ for 0.5 s);
+- brake if desired < 0.4 m/s or speed / desired > 1.1;
+- throttle = speed PID(clip(desired − speed, 0, 0.25)) clipped to [0, 0.75], 0 when braking;
+- aim = (wp0 + wp1) / 2, steer = turn PID(deg(atan2(aim_y, aim_x)) / 90) clipped to [−1, 1]; the
+  angle error is 0 when braking or standing (speed < 0.01 m/s) so the integral does not wind up.
+  Our y is left and ``Control.steer`` positive is left, so the angle keeps its sign.
+- creep: after ``stuck_time_s`` (55 s, TransFuser's 1100 frames at 20 Hz) below 0.1 m/s, the
+  desired speed is forced to 4 m/s for ``creep_time_s`` (1.5 s), unless ``way_ahead_occupied``
+  (TransFuser's LiDAR safety box): then it brakes and the stopped timer restarts (wait it out).
+
+Both PIDs take an integral as the mean of the last 20 errors and a derivative as the last
+difference, per call: their gains assume TransFuser's 10 Hz policy rate. Non-finite waypoints
+give a full brake and ``non_finite_waypoints=True`` (nothing is raised, no state changes).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from metdrive_sumo.types import Control
+
+
+class PIDController:
+    """u = K_P·e + K_I·mean(last ``window`` errors) + K_D·(e − previous e); the window starts as zeros."""
+
+    def __init__(self, k_p: float, k_i: float, k_d: float, window: int = 20) -> None:
+        if window < 2:
+            raise ValueError(f"PID window must hold at least 2 errors, got {window}")
+        self.k_p, self.k_i, self.k_d = k_p, k_i, k_d
+        self.errors: deque[float] = deque([0.0] * window, maxlen=window)
+
+    def step(self, error: float) -> float:
+        self.errors.append(float(error))
+        integral = sum(self.errors) / len(self.errors)
+        derivative = self.errors[-1] - self.errors[-2]
+        return self.k_p * error + self.k_i * integral + self.k_d * derivative
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """TransFuser's gains and thresholds (team_code_transfuser/config.py)."""
+
+    step_dt_s: float = 0.1  # time between calls (the policy period)
+    waypoint_dt_s: float = 0.5
+    turn_kp: float = 1.25
+    turn_ki: float = 0.75
+    turn_kd: float = 0.3
+    speed_kp: float = 5.0
+    speed_ki: float = 0.5
+    speed_kd: float = 1.0
+    pid_window: int = 20
+    brake_speed_mps: float = 0.4
+    brake_ratio: float = 1.1
+    clip_delta_mps: float = 0.25
+    max_throttle: float = 0.75
+    standing_speed_mps: float = 0.01  # below: no steering error is fed to the turn PID
+    stopped_speed_mps: float = 0.1  # below: the stopped timer runs
+    stuck_time_s: float = 55.0
+    creep_time_s: float = 1.5
+    creep_speed_mps: float = 4.0
+
+    def __post_init__(self) -> None:
+        if self.step_dt_s <= 0 or self.waypoint_dt_s <= 0:
+            raise ValueError("step_dt_s and waypoint_dt_s must be positive")
+
+
+class ControllerState:
+    """Everything the controller remembers within one episode; make a new one per episode."""
+
+    def __init__(self, config: ControllerConfig | None = None) -> None:
+        self.config = config or ControllerConfig()
+        c = self.config
+        self.turn = PIDController(c.turn_kp, c.turn_ki, c.turn_kd, c.pid_window)
+        self.speed = PIDController(c.speed_kp, c.speed_ki, c.speed_kd, c.pid_window)
+        self.stopped_s = 0.0
+        self.creep_left_s = 0.0
+
+
+@dataclass(frozen=True)
+class ControlResult:
+    """The control to apply and why: what the caller logs."""
+
+    control: Control
+    desired_speed_mps: float
+    creeping: bool = False
+    creep_blocked: bool = False  # a creep was cancelled because the way ahead is occupied
+    non_finite_waypoints: bool = False
+
+
+FULL_BRAKE = Control(steer=0.0, throttle=0.0, brake=1.0)
+
+
+def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: ControllerState,
+                         way_ahead_occupied: bool = False) -> ControlResult:
+    """Follow (K >= 2, 2) ego-frame waypoints (array or tensor) at the measured ``speed_mps``."""
+    points = _as_points(waypoints_ego)
+    if not math.isfinite(speed_mps):
+        raise ValueError(f"speed_mps must be finite, got {speed_mps}")
+    if not np.isfinite(points).all():
+        return ControlResult(FULL_BRAKE, 0.0, non_finite_waypoints=True)
+    c = state.config
+    if state.creep_left_s <= 0.0 and state.stopped_s >= c.stuck_time_s:
+        state.creep_left_s, state.stopped_s = c.creep_time_s, 0.0
+    creeping = state.creep_left_s > 0.0
+    creep_blocked = creeping and way_ahead_occupied
+    if creep_blocked:
+        state.creep_left_s, creeping = 0.0, False
+
+    desired_mps = c.creep_speed_mps if creeping else float(np.linalg.norm(points[0] - points[1])) / c.waypoint_dt_s
+    brake = creep_blocked or desired_mps < c.brake_speed_mps or speed_mps / desired_mps > c.brake_ratio
+    delta_mps = min(max(desired_mps - speed_mps, 0.0), c.clip_delta_mps)
+    throttle = min(max(state.speed.step(delta_mps), 0.0), c.max_throttle)
+    aim = (points[0] + points[1]) / 2.0
+    angle = math.degrees(math.atan2(aim[1], aim[0])) / 90.0
+    if brake or speed_mps < c.standing_speed_mps:
+        angle = 0.0
+    steer = min(max(state.turn.step(angle), -1.0), 1.0)
+
+    if creeping:
+        state.creep_left_s -= c.step_dt_s
+    state.stopped_s = state.stopped_s + c.step_dt_s if speed_mps < c.stopped_speed_mps else 0.0
+    control = Control(steer=steer, throttle=0.0 if brake else throttle, brake=1.0 if brake else 0.0)
+    return ControlResult(control, desired_mps, creeping=creeping, creep_blocked=creep_blocked)
+
+
+def _as_points(waypoints_ego: object) -> np.ndarray:
+    detach = getattr(waypoints_ego, "detach", None)  # a torch tensor, without importing torch here
+    values = detach().cpu().numpy() if detach is not None else waypoints_ego
+    points = np.asarray(values, dtype=np.float64)
+    if points.ndim != 2 or points.shape[0] < 2 or points.shape[1] != 2:
+        raise ValueError(f"waypoints must have shape (K >= 2, 2), got {points.shape}")
+    return points

@@ -1,0 +1,93 @@
+"""METDrive: perception branch (F_g) + temporal branch (F_t) -> GRU waypoints, with the TG loss.
+
+Inputs, a dict of batch-first float32 tensors:
+
+- ``image`` (B, 3, H, W) RGB in [0, 1]; ``bev`` (B, C, Hb, Wb) LiDAR BEV histogram;
+- ``history`` (B, n, 5) ego states, oldest first (see :mod:`.temporal`), unused by ``transfuser``;
+- ``target_point`` (B, 2) metres, ego frame (x forward, y left);
+- ``speed_mps`` (B,) only when ``config.use_speed``.
+
+Output: ``waypoints`` (B, K, 2) ego frame metres, ``waypoint_dt_s`` apart as trained (TransFuser:
+the first 0.5 s ahead). With ``with_partials=True`` also ``waypoints_recent`` and
+``waypoints_past``, decoded from the temporal features masked to the recent / past half of the
+history (see :mod:`.losses`). The three decodes run as one batch of 3B.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import torch
+from torch import nn
+
+from .config import ModelConfig
+from .decoder import WaypointDecoder
+from .losses import temporal_guidance_loss, waypoint_l1_loss
+from .perception import PerceptionBranch
+from .temporal import HISTORY_FEATURES, WINDOWS, TemporalBranch, window_keep_mask
+
+OUTPUT_KEYS = {"full": "waypoints", "recent": "waypoints_recent", "past": "waypoints_past"}
+
+
+class METDrive(nn.Module):
+    """The network of every variant; ``config.variant`` decides the temporal input and the losses."""
+
+    def __init__(self, config: ModelConfig) -> None:
+        super().__init__()
+        self.config = config
+        self.perception = PerceptionBranch(config)
+        self.temporal = TemporalBranch(config) if config.has_temporal_branch else None
+        fused_dim = config.feature_dim + (config.temporal_dim if self.temporal is not None else 0)
+        self.decoder = WaypointDecoder(fused_dim, config.join_sizes, config.gru_hidden, config.num_waypoints)
+
+    def forward(self, inputs: Mapping[str, torch.Tensor], with_partials: bool = False) -> dict[str, torch.Tensor]:
+        self.check_inputs(inputs)
+        speed = inputs["speed_mps"] if self.config.use_speed else None
+        geometric = self.perception(inputs["image"], inputs["bev"], speed)
+        target_point = inputs["target_point"]
+        if self.temporal is None:
+            if with_partials:
+                raise ValueError(f"variant {self.config.variant!r} has no temporal branch to mask")
+            return {"waypoints": self.decoder(geometric, target_point)}
+        if not with_partials:
+            temporal = self.temporal(inputs["history"], None)
+            return {"waypoints": self.decoder(torch.cat([geometric, temporal], dim=1), target_point)}
+        batch, windows = geometric.shape[0], len(WINDOWS)
+        keep = torch.stack([window_keep_mask(self.config.history_len, w) for w in WINDOWS])
+        keep = keep.to(geometric.device).repeat_interleave(batch, dim=0)
+        temporal = self.temporal(inputs["history"].repeat(windows, 1, 1), keep)
+        fused = torch.cat([geometric.repeat(windows, 1), temporal], dim=1)
+        waypoints = self.decoder(fused, target_point.repeat(windows, 1)).split(batch)
+        return {OUTPUT_KEYS[w]: wp for w, wp in zip(WINDOWS, waypoints)}
+
+    def loss(self, batch: Mapping[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+        """``batch`` = model inputs + ground-truth ``waypoints`` (B, K, 2) -> {loss, l1, tg} scalars."""
+        output = self(batch, with_partials=self.config.uses_tg_loss)
+        l1 = waypoint_l1_loss(output["waypoints"], batch["waypoints"])
+        if not self.config.uses_tg_loss:
+            return {"loss": l1, "l1": l1, "tg": torch.zeros_like(l1)}
+        tg = temporal_guidance_loss(output["waypoints"], output["waypoints_recent"], output["waypoints_past"],
+                                    self.config.tg_alpha, self.config.tg_beta, self.config.tg_detach_full)
+        return {"loss": l1 + self.config.tg_weight * tg, "l1": l1, "tg": tg}
+
+    def check_inputs(self, inputs: Mapping[str, torch.Tensor]) -> None:
+        """Raise ValueError naming the first missing or mis-shaped input."""
+        c = self.config
+        expected: dict[str, tuple[int | None, ...]] = {
+            "image": (None, 3, *c.image_hw),
+            "bev": (None, c.bev_channels, *c.bev_hw),
+            "target_point": (None, 2),
+        }
+        if self.temporal is not None:
+            expected["history"] = (None, c.history_len, len(HISTORY_FEATURES))
+        if c.use_speed:
+            expected["speed_mps"] = (None,)
+        batch = None
+        for key, shape in expected.items():
+            if key not in inputs:
+                raise ValueError(f"model input {key!r} is missing")
+            actual = tuple(inputs[key].shape)
+            batch = actual[0] if batch is None and actual else batch
+            want = (batch, *shape[1:])
+            if actual != want:
+                raise ValueError(f"model input {key!r} has shape {actual}, expected {want}")

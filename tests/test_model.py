@@ -1,0 +1,199 @@
+"""The METDrive network, its variants, the TG loss and checkpoints, on small synthetic inputs."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+import torch
+
+from metdrive_sumo.model import (VARIANTS, CheckpointError, ModelConfig, build_model, load_checkpoint,
+                                 model_config, save_checkpoint)
+from metdrive_sumo.model.losses import temporal_guidance_loss
+
+SMALL = {"image_hw": (32, 128), "bev_hw": (64, 64), "dropout": 0.0}  # lite layout, faster to test
+
+
+@pytest.fixture(autouse=True)
+def one_thread():
+    """Tiny tensors: one thread is faster and immune to a busy shared machine."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+def make_batch(config: ModelConfig, batch: int, seed: int = 0) -> dict[str, torch.Tensor]:
+    generator = torch.Generator().manual_seed(seed)
+    history = torch.rand(batch, config.history_len, 5, generator=generator) * 2 - 1
+    target = torch.rand(batch, 2, generator=generator) * torch.tensor([20.0, 10.0]) + torch.tensor([5.0, -5.0])
+    steps = torch.arange(1, config.num_waypoints + 1, dtype=torch.float32)[None, :, None]
+    waypoints = steps * (target / target.norm(dim=1, keepdim=True))[:, None, :] * (1.0 + history[:, -1:, 2:3])
+    return {
+        "image": torch.rand(batch, 3, *config.image_hw, generator=generator),
+        "bev": torch.rand(batch, config.bev_channels, *config.bev_hw, generator=generator),
+        "history": history,
+        "target_point": target,
+        "speed_mps": torch.rand(batch, generator=generator) * 8,
+        "waypoints": waypoints,
+    }
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_every_variant_builds_runs_and_has_its_losses(variant: str) -> None:
+    torch.manual_seed(0)
+    model = build_model("lite", variant, **SMALL)
+    batch = make_batch(model.config, 2)
+    output = model.eval()(batch)
+    assert set(output) == {"waypoints"} and output["waypoints"].shape == (2, 4, 2)
+    losses = model.train().loss(batch)
+    assert set(losses) == {"loss", "l1", "tg"} and all(torch.isfinite(v) for v in losses.values())
+    assert (losses["tg"] > 0) == model.config.uses_tg_loss
+    if model.config.has_temporal_branch:
+        partials = model(batch, with_partials=True)
+        assert {k: v.shape for k, v in partials.items()} == {k: (2, 4, 2) for k in
+                                                            ("waypoints", "waypoints_recent", "waypoints_past")}
+    else:
+        assert model.temporal is None
+        with pytest.raises(ValueError, match="no temporal branch"):
+            model(batch, with_partials=True)
+
+
+def test_full_prediction_is_the_same_with_or_without_partials() -> None:
+    torch.manual_seed(0)
+    model = build_model("lite", "metdrive", **SMALL).eval()
+    batch = make_batch(model.config, 3)
+    with torch.no_grad():
+        torch.testing.assert_close(model(batch)["waypoints"], model(batch, with_partials=True)["waypoints"])
+
+
+def test_every_parameter_of_both_branches_gets_a_gradient() -> None:
+    torch.manual_seed(0)
+    model = build_model("lite", "metdrive", use_speed=True, **SMALL).train()
+    model.loss(make_batch(model.config, 2))["loss"].backward()
+    no_grad = [name for name, p in model.named_parameters() if p.grad is None or not p.grad.abs().sum() > 0]
+    assert no_grad == []
+    assert any(n.startswith("temporal.") for n, _ in model.named_parameters())
+    assert any(n.startswith("perception.fusions.") for n, _ in model.named_parameters())
+
+
+def test_tg_loss_zero_when_halves_agree_and_positive_otherwise() -> None:
+    full = torch.randn(3, 4, 2)
+    recent, past = full.clone(), full.clone()
+    recent[:, 2:] += 5.0  # outside the compared half: ignored
+    past[:, :2] += 5.0
+    assert temporal_guidance_loss(full, recent, past, 1.0, 0.5).item() == 0.0
+    near, far = recent.clone(), past.clone()
+    near[:, 0, 0] += 2.0  # squared distance 4 on one of 2 near waypoints
+    assert temporal_guidance_loss(full, near, past, 1.0, 0.5).item() == pytest.approx(1.0 * 4 / 2)
+    far[:, 3, 1] += 2.0
+    assert temporal_guidance_loss(full, recent, far, 1.0, 0.5).item() == pytest.approx(0.5 * 4 / 2)
+
+
+def test_tg_target_is_detached_by_default() -> None:
+    full, partial = torch.randn(2, 4, 2, requires_grad=True), torch.zeros(2, 4, 2, requires_grad=True)
+    temporal_guidance_loss(full, partial, partial, 1.0, 0.5).backward()
+    assert full.grad is None and partial.grad.abs().sum() > 0
+    temporal_guidance_loss(full, partial, partial, 1.0, 0.5, detach_full=False).backward()
+    assert full.grad.abs().sum() > 0
+
+
+@pytest.mark.parametrize("variant", ["metdrive", "metdrive-raw-angle", "metdrive-raw-vector"])
+def test_masked_features_respect_the_time_split(variant: str) -> None:
+    torch.manual_seed(0)
+    model = build_model("lite", variant, **SMALL).eval()
+    batch = make_batch(model.config, 2)
+    half = model.config.history_len // 2
+    changed_recent = {**batch, "history": batch["history"].clone()}
+    changed_recent["history"][:, half:] += 0.7
+    changed_past = {**batch, "history": batch["history"].clone()}
+    changed_past["history"][:, :half] -= 0.7
+    with torch.no_grad():
+        base, new_recent, new_past = (model(b, with_partials=True) for b in (batch, changed_recent, changed_past))
+    torch.testing.assert_close(new_recent["waypoints_past"], base["waypoints_past"], atol=1e-6, rtol=0)
+    torch.testing.assert_close(new_past["waypoints_recent"], base["waypoints_recent"], atol=1e-6, rtol=0)
+    for changed, key in ((new_recent, "waypoints_recent"), (new_past, "waypoints_past")):
+        assert (changed[key] - base[key]).abs().max() > 1e-4
+        assert (changed["waypoints"] - base["waypoints"]).abs().max() > 1e-4
+
+
+def test_overfits_a_tiny_synthetic_dataset() -> None:
+    torch.manual_seed(0)
+    model = build_model("lite", "metdrive", **SMALL).train()
+    batch = make_batch(model.config, 8, seed=1)
+    optimizer = torch.optim.AdamW(model.parameters(), lr=3e-3)
+    first = model.loss(batch)["l1"].item()
+    deadline = time.monotonic() + 15.0
+    while time.monotonic() < deadline:
+        losses = model.loss(batch)
+        if losses["l1"].item() < 0.1:
+            break
+        optimizer.zero_grad()
+        losses["loss"].backward()
+        optimizer.step()
+    assert first > 1.0 and losses["l1"].item() < 0.1
+
+
+def test_config_round_trips_through_a_plain_dict(tmp_path: Path) -> None:
+    config = model_config("paper", "metdrive-raw-vector", use_speed=True)
+    plain = config.to_dict()
+    assert all(isinstance(v, (int, float, str, bool, list)) for v in plain.values())
+    torch.save(plain, tmp_path / "c.pt")
+    assert ModelConfig.from_dict(torch.load(tmp_path / "c.pt", weights_only=True)) == config
+    with pytest.raises(ValueError, match="unknown model config key"):
+        config.replace(wdths=(1, 2, 3, 4))
+    with pytest.raises(ValueError, match="unknown model variant"):
+        build_model("lite", "metdrive-xl")
+    with pytest.raises(ValueError, match="unknown model preset"):
+        build_model("huge")
+    with pytest.raises(ValueError, match="history_len"):
+        model_config("lite", history_len=7)
+
+
+def test_bad_input_shape_is_a_clear_error() -> None:
+    model = build_model("lite", "metdrive", **SMALL).eval()
+    batch = make_batch(model.config, 1)
+    with pytest.raises(ValueError, match="'image' has shape"):
+        model({**batch, "image": torch.rand(1, 3, 64, 64)})
+    with pytest.raises(ValueError, match="'history' is missing"):
+        model({k: v for k, v in batch.items() if k != "history"})
+
+
+def test_checkpoint_round_trip_gives_identical_outputs(tmp_path: Path) -> None:
+    torch.manual_seed(0)
+    model = build_model("lite", "metdrive-raw-angle", use_speed=True, **SMALL)
+    batch = make_batch(model.config, 2)
+    model.train().loss(batch)["loss"].backward()  # move BN statistics off their defaults
+    path = tmp_path / "sub" / "model.pt"
+    save_checkpoint(path, model, model.config, {"epoch": 3, "metrics": {"l1": [0.5, 0.25]}, "note": None})
+    loaded, config, extra = load_checkpoint(path)
+    assert config == model.config and extra == {"epoch": 3, "metrics": {"l1": [0.5, 0.25]}, "note": None}
+    assert not loaded.training
+    with torch.no_grad():
+        assert torch.equal(loaded(batch)["waypoints"], model.eval()(batch)["waypoints"])
+    assert [p.name for p in path.parent.iterdir()] == ["model.pt"]  # no temporary left behind
+
+
+def test_bad_checkpoints_raise_checkpoint_error(tmp_path: Path) -> None:
+    model = build_model("lite", "transfuser", **SMALL)
+    good = tmp_path / "good.pt"
+    save_checkpoint(good, model, model.config, {})
+    with pytest.raises(CheckpointError, match="not found"):
+        load_checkpoint(tmp_path / "missing.pt")
+    truncated = tmp_path / "truncated.pt"
+    truncated.write_bytes(good.read_bytes()[: good.stat().st_size // 2])
+    with pytest.raises(CheckpointError, match="truncated or corrupt"):
+        load_checkpoint(truncated)
+    garbage = tmp_path / "garbage.pt"
+    garbage.write_bytes(b"\x00not a checkpoint" * 100)
+    with pytest.raises(CheckpointError, match="truncated or corrupt"):
+        load_checkpoint(garbage)
+    payload = torch.load(good, weights_only=True)
+    for name, change in (("wider", {"widths": [32, 64, 128, 256]}), ("unknown", {"colour": "red"}),
+                         ("variant", {"variant": "metdrive"})):
+        torch.save({**payload, "config": {**payload["config"], **change}}, tmp_path / f"{name}.pt")
+        with pytest.raises(CheckpointError, match="does not match its config"):
+            load_checkpoint(tmp_path / f"{name}.pt")
+    with pytest.raises(ValueError, match="plain types"):
+        save_checkpoint(tmp_path / "x.pt", model, model.config, {"path": Path("x")})

@@ -1,0 +1,107 @@
+"""TransFuser PID controller on hand-built waypoints (pure functions of their inputs)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import torch
+
+from metdrive_sumo.control import ControllerConfig, ControllerState, PIDController, waypoints_to_control
+
+
+def straight(speed_mps: float, k: int = 4, dt_s: float = 0.5) -> np.ndarray:
+    return np.array([[speed_mps * dt_s * (i + 1), 0.0] for i in range(k)])
+
+
+def arc(speed_mps: float, yaw_rate_rps: float, k: int = 4, dt_s: float = 0.5) -> np.ndarray:
+    radius = speed_mps / yaw_rate_rps
+    angles = yaw_rate_rps * dt_s * np.arange(1, k + 1)
+    return np.stack([radius * np.sin(angles), radius * (1 - np.cos(angles))], axis=1)  # y left
+
+
+def test_pid_integral_is_window_mean_and_derivative_last_difference() -> None:
+    pid = PIDController(1.0, 2.0, 3.0, window=4)
+    assert pid.step(1.0) == pytest.approx(1.0 + 2.0 * 0.25 + 3.0 * 1.0)
+    assert pid.step(3.0) == pytest.approx(3.0 + 2.0 * 1.0 + 3.0 * 2.0)
+    for _ in range(4):
+        pid.step(2.0)
+    assert pid.step(2.0) == pytest.approx(2.0 + 2.0 * 2.0)  # window full of 2.0, no change
+
+
+def test_straight_waypoints_give_no_steer_and_throttle_when_slow() -> None:
+    state = ControllerState()
+    for _ in range(10):
+        result = waypoints_to_control(straight(5.0), 3.0, state)
+    assert result.control.steer == pytest.approx(0.0, abs=1e-9)
+    assert result.desired_speed_mps == pytest.approx(5.0)
+    assert 0.0 < result.control.throttle <= 0.75 and result.control.brake == 0.0
+
+
+def test_left_curve_steers_left_and_right_curve_right() -> None:
+    left = waypoints_to_control(arc(5.0, 0.5), 5.0, ControllerState()).control
+    right = waypoints_to_control(arc(5.0, -0.5), 5.0, ControllerState()).control
+    assert left.steer > 0.05 and right.steer < -0.05
+    assert left.steer == pytest.approx(-right.steer)
+
+
+def test_stopped_waypoints_brake() -> None:
+    result = waypoints_to_control(np.zeros((4, 2)), 2.0, ControllerState())
+    assert result.control.brake == 1.0 and result.control.throttle == 0.0
+    assert result.desired_speed_mps == 0.0
+
+
+def test_too_fast_for_waypoints_brakes() -> None:
+    result = waypoints_to_control(straight(4.0), 4.0 * 1.2, ControllerState())
+    assert result.control.brake == 1.0
+
+
+def test_non_finite_waypoints_give_full_brake_flag() -> None:
+    state = ControllerState()
+    waypoints = torch.tensor(straight(5.0), requires_grad=True) * torch.tensor([[1.0, float("nan")]] * 4)
+    result = waypoints_to_control(waypoints, 5.0, state)
+    assert result.non_finite_waypoints
+    assert result.control.brake == 1.0 and result.control.throttle == 0.0 and result.control.steer == 0.0
+    assert list(state.turn.errors) == [0.0] * 20  # nothing stepped
+    result = waypoints_to_control(np.full((4, 2), np.inf), 5.0, state)
+    assert result.non_finite_waypoints
+
+
+def test_bad_waypoint_shape_or_speed_raise() -> None:
+    with pytest.raises(ValueError, match="shape"):
+        waypoints_to_control(np.zeros((1, 2)), 1.0, ControllerState())
+    with pytest.raises(ValueError, match="speed_mps"):
+        waypoints_to_control(straight(2.0), math.nan, ControllerState())
+
+
+def run_stopped(state: ControllerState, seconds: float, occupied: bool = False) -> list:
+    steps = round(seconds / state.config.step_dt_s)
+    return [waypoints_to_control(np.zeros((4, 2)), 0.0, state, way_ahead_occupied=occupied) for _ in range(steps)]
+
+
+def test_creep_after_stuck_time_then_stops_creeping() -> None:
+    state = ControllerState(ControllerConfig(step_dt_s=0.5, stuck_time_s=10.0, creep_time_s=1.5))
+    results = run_stopped(state, 10.0)
+    assert not any(r.creeping for r in results)
+    creep = run_stopped(state, 1.5)
+    assert all(r.creeping for r in creep)
+    assert all(r.control.brake == 0.0 and r.control.throttle > 0.0 for r in creep)
+    assert all(r.desired_speed_mps == 4.0 for r in creep)
+    assert not run_stopped(state, 0.5)[0].creeping  # creep over, waiting again
+
+
+def test_creep_cancelled_when_way_ahead_occupied() -> None:
+    state = ControllerState(ControllerConfig(step_dt_s=0.5, stuck_time_s=10.0))
+    run_stopped(state, 10.0, occupied=True)
+    blocked = run_stopped(state, 0.5, occupied=True)[0]
+    assert blocked.creep_blocked and not blocked.creeping and blocked.control.brake == 1.0
+    assert not any(r.creeping for r in run_stopped(state, 9.0))  # the stopped timer restarted
+
+
+def test_moving_resets_stopped_timer() -> None:
+    state = ControllerState(ControllerConfig(step_dt_s=0.5, stuck_time_s=10.0))
+    run_stopped(state, 9.5)
+    waypoints_to_control(straight(3.0), 3.0, state)
+    assert state.stopped_s == 0.0
+    assert not any(r.creeping for r in run_stopped(state, 9.5))
