@@ -28,7 +28,7 @@ class ExpertConfig:
     time_gap_s: float = 1.2
     yellow_max_decel_mps2: float = 3.5  # stop for yellow only if this suffices
     corridor_margin_vehicle_m: float = 0.5
-    corridor_margin_pedestrian_m: float = 1.2
+    corridor_margin_pedestrian_m: float = 0.5
     forecast_junction_s: float = 4.0
     forecast_road_s: float = 1.0
     forecast_step_s: float = 0.25

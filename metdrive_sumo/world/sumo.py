@@ -88,7 +88,7 @@ class SumoWorld:
         self._population = population
         self._ego_params = ego_params
         self.signals = route_signals(net, route)
-        self.static_obstacles = TownGeometry.from_net(net_path).light_poles_boxes()
+        self.static_obstacles = TownGeometry.from_sumolib(net).light_poles_boxes()
         self.tls_ids = tuple(tls.getID() for tls in net.getTrafficLights())
         self._steps_per_maintain = max(1, round(config.maintain_every_s / config.step_length_s))
         self._step_count = 0

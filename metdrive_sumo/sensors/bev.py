@@ -1,0 +1,73 @@
+"""TransFuser-style bird's-eye-view histogram of LiDAR points.
+
+Axes: the BEV is a top-down image with the sensor at the bottom centre looking up. Row 0 is the
+farthest forward (x = forward_m), the last row is nearest (x = -back_m); column 0 is the leftmost
+(y = +half_width_m), the last column the rightmost. Channels: 0 = points at or below
+split_z_m (ground), 1 = points above it (obstacles), 2 (optional) = the target-point disc.
+Each cell counts points, capped at max_count and divided by it, so values lie in [0, 1].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+
+@dataclass(frozen=True)
+class BevConfig:
+    """Grid extent in the sensor frame, resolution, height split and the optional target channel."""
+
+    pixels_per_m: float = 4.0
+    forward_m: float = 32.0
+    back_m: float = 0.0
+    half_width_m: float = 16.0
+    split_z_m: float = -2.3  # height relative to the sensor separating ground from obstacles
+    max_count: int = 5
+    target_channel: bool = False
+    target_radius_px: int = 5
+
+    def __post_init__(self) -> None:
+        if self.pixels_per_m <= 0 or self.forward_m + self.back_m <= 0 or self.half_width_m <= 0:
+            raise ValueError("bev needs positive pixels_per_m, half_width_m and forward_m + back_m")
+        if self.max_count < 1:
+            raise ValueError(f"bev max_count must be >= 1, got {self.max_count}")
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        """(channels, rows, columns)."""
+        rows = int(round((self.forward_m + self.back_m) * self.pixels_per_m))
+        cols = int(round(2 * self.half_width_m * self.pixels_per_m))
+        return 3 if self.target_channel else 2, rows, cols
+
+    def pixel(self, xy_m: np.ndarray) -> np.ndarray:
+        """(N, 2) sensor-frame points (x forward, y left) -> (N, 2) int (row, col), possibly outside."""
+        xy_m = np.asarray(xy_m, dtype=np.float64).reshape(-1, 2)
+        row = np.floor((self.forward_m - xy_m[:, 0]) * self.pixels_per_m)
+        col = np.floor((self.half_width_m - xy_m[:, 1]) * self.pixels_per_m)
+        return np.column_stack([row, col]).astype(np.int64)
+
+
+def lidar_to_bev(points: np.ndarray, config: BevConfig, target_xy_m: np.ndarray | None = None) -> np.ndarray:
+    """(N, >=3) sensor-frame points -> (C, H, W) float32 histogram; target_xy_m in the sensor frame."""
+    points = np.asarray(points)
+    if points.ndim != 2 or points.shape[1] < 3:
+        raise ValueError(f"bev needs (N, 3+) points, got shape {points.shape}")
+    if config.target_channel and target_xy_m is None:
+        raise ValueError("bev target_channel is on but no target_xy_m was given")
+    channels, rows, cols = config.shape
+    row = ((config.forward_m - points[:, 0]) * config.pixels_per_m).astype(np.int32)  # truncation: floor for >= 0
+    col = ((config.half_width_m - points[:, 1]) * config.pixels_per_m).astype(np.int32)
+    inside = (row < rows) & (col < cols) & (points[:, 0] <= config.forward_m) & (points[:, 1] <= config.half_width_m)
+    flat = (row * cols + col + (points[:, 2] > config.split_z_m) * np.int32(rows * cols))[inside]
+    counts = np.bincount(flat, minlength=2 * rows * cols).astype(np.float32)
+    np.minimum(counts, config.max_count, out=counts)
+    counts *= 1.0 / config.max_count
+    bev = np.zeros((channels, rows, cols), np.float32)
+    bev[:2] = counts.reshape(2, rows, cols)
+    if config.target_channel:
+        target = np.clip(np.asarray(target_xy_m, dtype=np.float64).reshape(1, 2), -1e4, 1e4)  # far: off the grid
+        row, col = config.pixel(target)[0]
+        cv2.circle(bev[2], (int(col), int(row)), config.target_radius_px, 1.0, thickness=-1)
+    return bev
