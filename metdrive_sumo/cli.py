@@ -95,24 +95,18 @@ def _print_record(record: RouteRecord) -> None:
 
 
 def _eval(args: argparse.Namespace) -> None:
-    from metdrive_sumo.evaluation.results import read_results
-    from metdrive_sumo.evaluation.scoring import global_record
-    from metdrive_sumo.evaluation.suite import random_route_jobs, run_jobs
+    from metdrive_sumo.evaluation.suite import SUMMARY_COLUMNS, random_route_jobs, run_jobs, summary_rows, write_summary
 
     jobs = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed)
     console.print(f"{len(jobs)} routes of >= {args.route_length:.0f} m on {', '.join(args.nets)}, {args.traffic} "
                   f"traffic, agent {args.agent}, {args.workers} workers")
     paths = run_jobs(jobs, args.agent, args.out, args.workers, lambda job, record: _print_record(record))
-    table = Table("net", "routes", "DS", "RC", "IS", "collisions", "red lights", "blocked/timeout/deviation")
-    for net, path in paths.items():
-        records = read_results(path).records
-        summary = global_record(records)
-        count = lambda *keys: sum(len(r.infractions[k]) for r in records for k in keys)  # noqa: E731
-        table.add_row(net, str(len(records)), f"{summary.scores.score_composed:.1f}",
-                      f"{summary.scores.score_route:.1f}", f"{summary.scores.score_penalty:.3f}",
-                      str(count("collisions_vehicle", "collisions_pedestrian", "collisions_layout")),
-                      str(count("red_light")), str(count("vehicle_blocked", "route_timeout", "route_dev")))
+    rows = summary_rows(paths)
+    table = Table(*SUMMARY_COLUMNS)
+    for row in rows:
+        table.add_row(*row)
     console.print(table)
+    write_summary(args.out / "summary.md", "metdrive-sumo " + " ".join(sys.argv[1:]), rows)
     console.print(f"results: {args.out}")
 
 

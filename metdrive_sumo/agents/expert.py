@@ -17,6 +17,9 @@ from metdrive_sumo.types import ActorKind, Command, Control, Route, Snapshot
 from metdrive_sumo.world.ego import EgoParams
 
 
+JUNCTION_ZONE_M = 25  # forecasts look further ahead this close to a junction
+
+
 @dataclass(frozen=True)
 class ExpertConfig:
     cruise_speed_mps: float = 9.0
@@ -28,7 +31,7 @@ class ExpertConfig:
     time_gap_s: float = 1.2
     yellow_max_decel_mps2: float = 3.5  # stop for yellow only if this suffices
     corridor_margin_vehicle_m: float = 0.5
-    corridor_margin_pedestrian_m: float = 0.5
+    corridor_margin_pedestrian_m: float = 0.2
     forecast_junction_s: float = 4.0
     forecast_road_s: float = 1.0
     forecast_step_s: float = 0.25
@@ -36,6 +39,7 @@ class ExpertConfig:
     min_lookahead_m: float = 3.0
     lookahead_per_mps: float = 0.4
     junction_exit_room_m: float = 2.0  # free room behind the junction exit needed before entering
+    junction_wait_limit_s: float = 20.0  # after this long stopped, enter anyway: SUMO may be waiting for the ego
 
 
 class ExpertAgent:
@@ -56,10 +60,11 @@ class ExpertAgent:
         curvature = np.convolve(curvature, np.ones(5) / 5, mode="same")
         curve_speed = np.sqrt(self.config.max_lateral_accel_mps2 / np.maximum(curvature, 1e-4))
         self._speed_cap_mps = np.minimum(self._speed_cap_mps, curve_speed)
-        self._near_junction = np.convolve(route.commands != Command.LANE_FOLLOW, np.ones(41), mode="same") > 0
+        inside = np.array([lane.startswith(":") for lane in route.lane_ids])
+        self._near_junction = np.convolve(inside, np.ones(2 * JUNCTION_ZONE_M + 1), mode="same") > 0
+        self._moving_time_s = 0.0  # last time the ego moved
         self._yellow_decisions: dict[tuple[str, int], bool] = {}  # light -> stop for this yellow
-        inside = np.array([lane.startswith(":") for lane in route.lane_ids] + [False])
-        changes = np.flatnonzero(np.diff(np.concatenate([[False], inside]).astype(np.int8)))
+        changes = np.flatnonzero(np.diff(np.concatenate([[False], inside, [False]]).astype(np.int8)))
         self._junctions = changes.reshape(-1, 2)  # [entry, exit) dense indices of each junction crossing
 
     def act(self, snapshot: Snapshot) -> Control:
@@ -83,6 +88,8 @@ class ExpertAgent:
         """Intelligent-driver-model acceleration: towards the speed cap ahead, behind every stop ahead."""
         c, ego = self.config, snapshot.ego
         speed_mps = ego.speed_mps
+        if speed_mps > 0.5:
+            self._moving_time_s = snapshot.time_s
         front_index = snapshot.route_index + int(round(ego.length_m / 2))
         horizon_m = int(max(40.0, speed_mps**2 / (2 * c.comfortable_decel_mps2) + 30.0))
         ahead = slice(front_index, min(front_index + horizon_m, len(self.route.points_xy_m)))
@@ -100,7 +107,7 @@ class ExpertAgent:
         for gap_m, actor_speed_mps in self._obstacles(snapshot, front_index, ahead.stop - front_index):
             stops.append((gap_m, actor_speed_mps, c.time_gap_s, c.standstill_gap_m))
             entry_m = self._blocked_junction_entry(front_index, gap_m, actor_speed_mps, ego.length_m)
-            if entry_m is not None:
+            if entry_m is not None and snapshot.time_s - self._moving_time_s < c.junction_wait_limit_s:
                 stops.append((entry_m, 0.0, 0.0, c.stop_margin_m))
         interaction = 0.0
         for gap_m, stop_speed_mps, time_gap_s, standstill_m in stops:

@@ -204,14 +204,14 @@ def results_from_json(data: object, source: str = "results") -> Results:
 
 
 # -------------------------------------------------------------------- files
-def write_json_atomic(path: str | Path, data: object) -> None:
-    """Write `data` as JSON through a temp file in the same directory and os.replace."""
+def write_text_atomic(path: str | Path, text: str) -> None:
+    """Write `text` through a temp file in the same directory and os.replace: never a half-written file."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as stream:
-            json.dump(data, stream, indent=4, sort_keys=True, allow_nan=False)
+            stream.write(text)
             stream.flush()
             os.fsync(stream.fileno())
         os.chmod(tmp_name, 0o644)
@@ -220,6 +220,11 @@ def write_json_atomic(path: str | Path, data: object) -> None:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp_name)
         raise
+
+
+def write_json_atomic(path: str | Path, data: object) -> None:
+    """Write `data` as JSON atomically (see write_text_atomic)."""
+    write_text_atomic(path, json.dumps(data, indent=4, sort_keys=True, allow_nan=False))
 
 
 def write_results(path: str | Path, results: Results) -> None:

@@ -11,7 +11,8 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from pathlib import Path
 from typing import Callable, Iterable
 
-from metdrive_sumo.evaluation.results import append_record
+from metdrive_sumo.evaluation.results import append_record, read_results, write_text_atomic
+from metdrive_sumo.evaluation.scoring import global_record
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.evaluation.scoring import RouteRecord
 
@@ -53,6 +54,39 @@ def run_jobs(jobs: list[RouteJob], agent_name: str, out_dir: Path, workers: int 
                 append_record(paths[job.net], record, totals[job.net])
                 on_record(job, record)
     return paths
+
+
+SUMMARY_COLUMNS = ("net", "routes", "DS", "RC", "IS", "collisions", "red lights", "blocked", "timeouts",
+                   "deviations")
+
+
+def summary_rows(paths: dict[str, Path]) -> list[tuple[str, ...]]:
+    """One row per net (and a mean row) from the results files: leaderboard scores and infraction counts."""
+    rows, all_records = [], []
+    for net, path in paths.items():
+        records = read_results(path).records
+        all_records.extend(records)
+        rows.append(_row(net, records))
+    if len(paths) > 1:
+        rows.append(_row("all", all_records))
+    return rows
+
+
+def _row(label: str, records: list[RouteRecord]) -> tuple[str, ...]:
+    scores = global_record(records).scores
+    def count(*keys: str) -> str:
+        return str(sum(len(r.infractions[k]) for r in records for k in keys))
+    return (label, str(len(records)), f"{scores.score_composed:.1f}", f"{scores.score_route:.1f}",
+            f"{scores.score_penalty:.3f}", count("collisions_vehicle", "collisions_pedestrian", "collisions_layout"),
+            count("red_light"), count("vehicle_blocked"), count("route_timeout"), count("route_dev"))
+
+
+def write_summary(path: Path, command: str, rows: list[tuple[str, ...]]) -> None:
+    """A markdown table of the rows with the command that produced them."""
+    lines = [f"Produced by: `{command}`", "", "| " + " | ".join(SUMMARY_COLUMNS) + " |",
+             "|" + "---|" * len(SUMMARY_COLUMNS)]
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    write_text_atomic(path, "\n".join(lines) + "\n")
 
 
 def _net_label(net: str) -> str:

@@ -1,0 +1,61 @@
+"""`metdrive-sumo` as a user runs it: a real route, the results file, and one clear line for bad input."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+
+def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", *args], cwd=cwd, capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_run_drives_a_route_and_writes_leaderboard_results(tmp_path: Path) -> None:
+    done = cli("run", "--net", "town02", "--seed", "1", "--route-length", "300", "--quiet", "--out", "out",
+               cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "DS " in done.stdout and "RC " in done.stdout and "IS " in done.stdout
+    results = json.loads((tmp_path / "out" / "simulation_results.json").read_text())
+    checkpoint = results["_checkpoint"]
+    assert checkpoint["progress"] == [1, 1]
+    assert checkpoint["records"][0]["meta"]["route_length"] >= 300
+    assert results["labels"][:3] == ["Avg. driving score", "Avg. route completion", "Avg. infraction penalty"]
+    assert [p.name for p in (tmp_path / "out").iterdir()] == ["simulation_results.json"]
+
+
+def test_nets_list_shows_every_town(tmp_path: Path) -> None:
+    done = cli("nets", "list", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    for town in ("town01", "town02", "town03", "town04", "town05", "town06", "town07", "town10"):
+        assert town in done.stdout
+
+
+def _write(path: Path, text: str) -> Path:
+    path.write_text(text)
+    return path
+
+
+@pytest.mark.parametrize("args, message", [
+    (("--net", "town99"), "unknown town 'town99'"),
+    (("--net", "missing.net.xml"), "not found"),
+    (("--net", "{tmp}/bad.net.xml"), "bad.net.xml"),
+    (("--net", "{tmp}/notes.txt"), "notes.txt"),
+    (("--net", "town02", "--edges", "no_such_edge"), "no_such_edge"),
+    (("--net", "town02", "--route-length", "-5"), "must be positive"),
+    (("--net", "town02", "--traffic", "rush"), "invalid choice"),
+    (("--net", "town02", "--route-length", "1000000"), "route"),
+])
+def test_bad_input_gives_one_error_line_and_no_results(tmp_path: Path, args: tuple[str, ...], message: str) -> None:
+    _write(tmp_path / "bad.net.xml", "<net><edge id='a'")
+    _write(tmp_path / "notes.txt", "not a net")
+    args = tuple(a.replace("{tmp}", str(tmp_path)) for a in args)
+    done = cli("run", *args, "--quiet", "--out", "out", cwd=tmp_path)
+    assert done.returncode == 2
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], done.stderr
+    assert not (tmp_path / "out").exists()

@@ -1,0 +1,174 @@
+"""The closed loop on real SUMO: ego dynamics, traffic reacting to the ego, staged infractions, determinism."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import libsumo
+import numpy as np
+import pytest
+
+from metdrive_sumo.agents.expert import ExpertAgent
+from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+from metdrive_sumo.types import Control, EgoState, Snapshot
+from metdrive_sumo.world.ego import BicycleModel, EgoParams
+from metdrive_sumo.world.sumo import SumoWorld
+from metdrive_sumo.world.traffic import population_for
+
+
+@dataclass
+class ScriptedAgent:
+    """Drives the expert's steering with a fixed pedal script, or a fixed control."""
+
+    throttle: float = 0.0
+    brake: float = 0.0
+    steer: float | None = None  # None: follow the route
+    hold_speed_mps: float | None = None  # throttle only below this speed
+    name: str = "scripted"
+
+    def reset(self, net, route) -> None:
+        self._expert = ExpertAgent()
+        self._expert.reset(net, route)
+
+    def act(self, snapshot: Snapshot) -> Control:
+        steer = self._expert.act(snapshot).steer if self.steer is None else self.steer
+        if self.hold_speed_mps is not None and snapshot.ego.speed_mps > self.hold_speed_mps:
+            return Control(steer=steer)
+        return Control(steer=steer, throttle=self.throttle, brake=self.brake)
+
+
+def test_bicycle_model_respects_its_limits() -> None:
+    params = EgoParams()
+    car = BicycleModel(EgoState(0.0, 0.0, 0.0, 0.0), params)
+    for _ in range(20):  # 1 s of full throttle from rest
+        state = car.step(Control(throttle=1.0), 0.05)
+    assert 0.5 * params.max_accel_mps2 < state.speed_mps <= params.max_accel_mps2
+    assert abs(state.y_m) < 1e-9 and state.x_m > 0
+    for _ in range(2):  # steering follows at a bounded rate
+        state = car.step(Control(steer=1.0, throttle=0.5), 0.05)
+    assert state.steer_angle_rad == pytest.approx(2 * 0.05 * params.max_steer_rate_radps)
+    for _ in range(200):  # full lock: a circle of the car's turning radius, turning left
+        state = car.step(Control(steer=1.0, throttle=0.2), 0.05)
+    assert state.steer_angle_rad == pytest.approx(params.max_steer_rad)
+    for _ in range(100):
+        state = car.step(Control(brake=1.0), 0.05)
+    assert state.speed_mps == 0.0
+
+
+def test_ego_turns_left_for_positive_steer() -> None:
+    car = BicycleModel(EgoState(0.0, 0.0, 0.0, 5.0))
+    for _ in range(20):
+        state = car.step(Control(steer=0.5, throttle=0.3), 0.05)
+    assert state.heading_rad > 0.1 and state.y_m > 0
+
+
+def test_traffic_brakes_behind_a_stopped_ego() -> None:
+    context = prepare(RouteJob(net="town02", seed=3, route_length_m=300.0))
+    edge = context.route.edges[0]
+    with SumoWorld(context.net_path, context.net, context.route, population_for(context.net, "empty"), 3) as world:
+        expert = ExpertAgent()
+        expert.reset(context.net, context.route)
+        snapshot = world.snapshot
+        while snapshot.route_index < 40:
+            snapshot = world.step(expert.act(snapshot))
+        while snapshot.ego.speed_mps > 0.0:
+            snapshot = world.step(Control(brake=1.0))
+        assert snapshot.ego_lane_id.startswith(edge)
+        libsumo.route.add("probe_route", list(context.route.edges))
+        libsumo.vehicle.add("probe", "probe_route", typeID="car_red", departPos="0", departSpeed="max",
+                            departLane=snapshot.ego_lane_id.rsplit("_", 1)[1])
+        gaps_m = []
+        for _ in range(600):  # 30 s
+            snapshot = world.step(Control(brake=1.0))
+            if "probe" in snapshot.actors.ids:
+                k = snapshot.actors.ids.index("probe")
+                gaps_m.append(math.dist(snapshot.actors.xy_m[k], (snapshot.ego.x_m, snapshot.ego.y_m))
+                              - (snapshot.ego.length_m + snapshot.actors.length_m[k]) / 2)
+        probe_speed_mps = libsumo.vehicle.getSpeed("probe")
+    assert gaps_m, "the probe vehicle never came near the ego"
+    assert probe_speed_mps < 0.1  # it waits behind the ego
+    assert 0.5 < gaps_m[-1] < 10.0 and min(gaps_m) > 0.0  # with a gap, never touching
+
+
+def _run(agent, net: str = "town02", seed: int = 5, length_m: float = 400.0, traffic: str = "empty"):
+    return run_route(RouteJob(net=net, seed=seed, route_length_m=length_m, traffic=traffic), agent)
+
+
+def test_expert_drives_a_clean_route_in_dense_traffic() -> None:
+    record = _run(ExpertAgent(), seed=2, length_m=500.0, traffic="dense")
+    assert record.status == "Completed"
+    assert record.scores.score_route == 100.0
+    assert not record.infractions["red_light"] and not record.infractions["collisions_vehicle"]
+
+
+def test_running_a_red_light_is_detected() -> None:
+    record = _run(ScriptedAgent(throttle=0.5), seed=5, length_m=600.0)
+    assert record.infractions["red_light"], record.infractions
+
+
+def test_a_stopped_ego_gets_blocked() -> None:
+    record = _run(ScriptedAgent(brake=1.0))
+    assert record.status == "Failed - Agent got blocked"
+    assert record.infractions["vehicle_blocked"] and record.duration_game_s == pytest.approx(180.0, abs=1.0)
+
+
+def test_driving_off_the_route_is_a_deviation() -> None:
+    record = _run(ScriptedAgent(throttle=0.4, steer=0.15))
+    assert record.status == "Failed - Agent deviated from the route"
+    assert record.infractions["route_dev"] and record.scores.score_route < 100.0
+
+
+def test_a_slow_ego_times_out() -> None:
+    record = _run(ScriptedAgent(throttle=0.4, hold_speed_mps=0.6), length_m=300.0)
+    assert record.status == "Failed - Agent timed out"
+    assert record.infractions["route_timeout"]
+
+
+def test_hitting_a_stopped_car_is_a_vehicle_collision() -> None:
+    context = prepare(RouteJob(net="town02", seed=3, route_length_m=300.0))
+
+    class Obstacle:
+        def on_start(self, job, world) -> None:
+            libsumo.route.add("parked_route", list(context.route.edges))
+            libsumo.vehicle.add("parked", "parked_route", typeID="car_blue", departPos="40", departSpeed="0",
+                                departLane=str(world.snapshot.ego_lane_id.rsplit("_", 1)[1]))
+            libsumo.vehicle.setSpeed("parked", 0.0)
+
+        def on_step(self, snapshot, control, infractions) -> None: ...
+
+        def on_end(self, record) -> None: ...
+
+    record = run_route(RouteJob(net="town02", seed=3, route_length_m=300.0, traffic="empty"),
+                       ScriptedAgent(throttle=0.4), [Obstacle()], context)
+    assert any("id=parked" in text for text in record.infractions["collisions_vehicle"])
+
+
+def test_the_same_seed_gives_the_same_record() -> None:
+    first = _run(ExpertAgent(), seed=7, length_m=300.0, traffic="light")
+    second = _run(ExpertAgent(), seed=7, length_m=300.0, traffic="light")
+    assert first.scores == second.scores and first.infractions == second.infractions
+    assert first.duration_game_s == second.duration_game_s
+
+
+def test_dense_traffic_populates_the_town() -> None:
+    context = prepare(RouteJob(net="town02", seed=1, route_length_m=300.0))
+    population = population_for(context.net, "dense")
+    assert population.vehicles >= 60 and population.pedestrians > 0
+    with SumoWorld(context.net_path, context.net, context.route, population, 1) as world:
+        for _ in range(200):
+            world.step(Control(brake=1.0))
+        assert libsumo.vehicle.getIDCount() - 1 >= 0.9 * population.vehicles
+        assert libsumo.person.getIDCount() >= 0.9 * population.pedestrians
+        kinds = {libsumo.vehicle.getTypeID(v) for v in libsumo.vehicle.getIDList()}
+    assert len(kinds) >= 4  # several vehicle types
+
+
+def test_population_grows_with_density() -> None:
+    context = prepare(RouteJob(net="town05", seed=1, route_length_m=300.0))
+    light, dense = population_for(context.net, "light"), population_for(context.net, "dense")
+    assert dense.vehicles >= 150 and light.vehicles < dense.vehicles
+    assert population_for(context.net, "empty").vehicles == 0
+    with pytest.raises(ValueError, match="unknown traffic density"):
+        population_for(context.net, "rush-hour")
+    assert np.isfinite(dense.pedestrians)
