@@ -12,6 +12,7 @@ from rich.table import Table
 
 from metdrive_sumo.agents.registry import AGENTS
 from metdrive_sumo.evaluation.scoring import RouteRecord
+from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.world.traffic import DENSITIES
 
 console = Console(soft_wrap=True)
@@ -49,7 +50,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--quiet", action="store_true", help="no progress bar")
 
     evaluate = commands.add_parser("eval", help="many seeded random routes per net, in parallel workers")
-    evaluate.add_argument("--nets", nargs="+", required=True, metavar="NET")
+    evaluate.add_argument("--nets", nargs="+", metavar="NET", help="random routes on these nets")
+    evaluate.add_argument("--scenario", type=Path, help="a route suite in TOML (scenarios/)")
     evaluate.add_argument("--agent", default="expert", choices=AGENTS)
     evaluate.add_argument("--routes", type=int, default=10, help="routes per net")
     evaluate.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M")
@@ -76,7 +78,7 @@ def _run(args: argparse.Namespace) -> None:
                    traffic=args.traffic)
     agent = make_agent(args.agent)
     context = prepare(job)
-    out_path = (args.out or Path("runs") / f"{_net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
+    out_path = (args.out or Path("runs") / f"{net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
     console.print(f"{args.net}: route of {context.route.length_m:.0f} m, {args.traffic} traffic, seed {args.seed}, "
                   f"agent {args.agent}")
     record = run_route(job, agent, [] if args.quiet else [ProgressBar()], context)
@@ -95,12 +97,22 @@ def _print_record(record: RouteRecord) -> None:
 
 
 def _eval(args: argparse.Namespace) -> None:
+    from metdrive_sumo.evaluation.runner import prepare
+    from metdrive_sumo.evaluation.scenario import load_scenario
     from metdrive_sumo.evaluation.suite import SUMMARY_COLUMNS, random_route_jobs, run_jobs, summary_rows, write_summary
 
-    jobs = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed)
-    console.print(f"{len(jobs)} routes of >= {args.route_length:.0f} m on {', '.join(args.nets)}, {args.traffic} "
-                  f"traffic, agent {args.agent}, {args.workers} workers")
-    paths = run_jobs(jobs, args.agent, args.out, args.workers, lambda job, record: _print_record(record))
+    if args.scenario:
+        jobs = load_scenario(args.scenario)
+        for job in jobs:
+            prepare(job)  # every route must plan before any runs
+        group = lambda job: args.scenario.stem  # noqa: E731  one leaderboard file for the whole suite
+    elif args.nets:
+        jobs = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed)
+        group = lambda job: net_label(job.net)  # noqa: E731
+    else:
+        raise UsageError("eval needs --nets or --scenario")
+    console.print(f"{len(jobs)} routes, agent {args.agent}, {args.workers} workers")
+    paths = run_jobs(jobs, args.agent, args.out, args.workers, lambda job, record: _print_record(record), group)
     rows = summary_rows(paths)
     table = Table(*SUMMARY_COLUMNS)
     for row in rows:
@@ -108,10 +120,6 @@ def _eval(args: argparse.Namespace) -> None:
     console.print(table)
     write_summary(args.out / "summary.md", "metdrive-sumo " + " ".join(sys.argv[1:]), rows)
     console.print(f"results: {args.out}")
-
-
-def _net_label(net: str) -> str:
-    return Path(net).name.removesuffix(".xml").removesuffix(".net").removesuffix(".xodr")
 
 
 def _nets(args: argparse.Namespace) -> None:

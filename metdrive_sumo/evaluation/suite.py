@@ -35,12 +35,13 @@ def _run_job(job: RouteJob, agent_name: str) -> RouteRecord:
 
 
 def run_jobs(jobs: list[RouteJob], agent_name: str, out_dir: Path, workers: int = 2,
-             on_record: Callable[[RouteJob, RouteRecord], None] = lambda job, record: None) -> dict[str, Path]:
-    """Run every job; return the results file of each net."""
+             on_record: Callable[[RouteJob, RouteRecord], None] = lambda job, record: None,
+             group: Callable[[RouteJob], str] = lambda job: net_label(job.net)) -> dict[str, Path]:
+    """Run every job; one results file per group (default: per net), returned by group name."""
     totals: dict[str, int] = {}
     for job in jobs:
-        totals[job.net] = totals.get(job.net, 0) + 1
-    paths = {net: out_dir / _net_label(net) / "simulation_results.json" for net in totals}
+        totals[group(job)] = totals.get(group(job), 0) + 1
+    paths = {name: out_dir / name / "simulation_results.json" for name in totals}
     for path in paths.values():
         path.unlink(missing_ok=True)  # a new run starts a new results file
     context = multiprocessing.get_context("spawn")
@@ -51,7 +52,7 @@ def run_jobs(jobs: list[RouteJob], agent_name: str, out_dir: Path, workers: int 
             for future in done:
                 job = pending.pop(future)
                 record = future.result()
-                append_record(paths[job.net], record, totals[job.net])
+                append_record(paths[group(job)], record, totals[group(job)])
                 on_record(job, record)
     return paths
 
@@ -89,5 +90,5 @@ def write_summary(path: Path, command: str, rows: list[tuple[str, ...]]) -> None
     write_text_atomic(path, "\n".join(lines) + "\n")
 
 
-def _net_label(net: str) -> str:
+def net_label(net: str) -> str:
     return Path(net).name.removesuffix(".xml").removesuffix(".net").removesuffix(".xodr")
