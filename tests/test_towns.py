@@ -205,4 +205,4 @@ def test_sixty_seconds_of_dense_traffic_without_teleports(nets: dict[str, sumoli
     last = ET.parse(tmp_path / "summary.xml").getroot().findall("step")[-1]
     assert stats.find("teleports").get("total") == "0"
     assert int(stats.find("vehicles").get("inserted")) >= 0.9 * vehicles
-    assert float(last.get("meanSpeed")) > 3.0  # moving, not gridlocked
+    assert float(last.get("meanSpeed")) > 2.5  # moving, not gridlocked (town10's 8 m junction corners: ~3 m/s)

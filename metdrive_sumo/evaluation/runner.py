@@ -8,7 +8,7 @@ callbacks.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Protocol
 
@@ -57,7 +57,6 @@ class EpisodeContext:
     net_path: Path
     net: sumolib.net.Net
     route: Route
-    extras: dict[str, object] = field(default_factory=dict)
 
 
 def prepare(job: RouteJob) -> EpisodeContext:

@@ -85,7 +85,7 @@ class Traffic:
         self._edge_length_m = {e.getID(): e.getLength() for e in net.getEdges(withInternal=False)}
         self._next_id = 0
         self._shares = np.array([t.share for t in VEHICLE_TYPES]) / sum(t.share for t in VEHICLE_TYPES)
-        self.kind_of_type = {t.type_id: t for t in (*VEHICLE_TYPES, PEDESTRIAN_TYPE, EGO_TYPE)}
+        self.type_by_id = {t.type_id: t for t in (*VEHICLE_TYPES, PEDESTRIAN_TYPE, EGO_TYPE)}
 
     @staticmethod
     def define_types() -> None:
