@@ -35,4 +35,5 @@ class ProgressBar:
         self._progress.update(self._task, completed=snapshot.route_index, status=status)
 
     def on_end(self, record: RouteRecord) -> None:
+        self._progress.update(self._task, completed=record.scores.score_route / 100 * (self._route_points - 1))
         self._progress.stop()
