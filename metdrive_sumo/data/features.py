@@ -1,0 +1,100 @@
+"""Model inputs and labels from ego states: the one place both training and the closed loop build them.
+
+Per policy step the loop (or a recording) yields an `EgoRecord`. From a sequence of them:
+- the history features METDrive's temporal branch reads, oldest first, current last:
+  [theta_rad (heading relative to the current heading), steer, throttle, dx, dy], where (dx, dy)
+  is the unit vector to that step's target point in the *current* ego frame;
+- the target point in the current ego frame (metres, x forward, y left);
+- the future waypoints (labels): the ego's own future positions in the current ego frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from metdrive_sumo.model.temporal import HISTORY_FEATURES
+from metdrive_sumo.types import Route
+
+__all__ = ["HISTORY_FEATURES", "EgoRecord", "ego_records_to_array", "history_features", "target_point_ego",
+           "future_waypoints", "next_target", "to_ego_frame"]
+
+
+@dataclass(frozen=True)
+class EgoRecord:
+    """The ego at one policy step: pose, applied inputs and the route target it was heading for."""
+
+    time_s: float
+    x_m: float
+    y_m: float
+    heading_rad: float
+    speed_mps: float
+    steer: float
+    throttle: float
+    brake: float
+    target_x_m: float
+    target_y_m: float
+    command: int
+
+
+def ego_records_to_array(records: list[EgoRecord]) -> np.ndarray:
+    """(N, 11) float64 in EgoRecord field order: the compact form recordings and datasets keep."""
+    return np.array([[r.time_s, r.x_m, r.y_m, r.heading_rad, r.speed_mps, r.steer, r.throttle, r.brake,
+                      r.target_x_m, r.target_y_m, r.command] for r in records], dtype=np.float64)
+
+
+COLUMNS = {name: i for i, name in enumerate(EgoRecord.__dataclass_fields__)}
+
+
+def to_ego_frame(points_xy_m: np.ndarray, x_m: float, y_m: float, heading_rad: float) -> np.ndarray:
+    """World points (..., 2) into the frame of a pose (x forward, y left)."""
+    c, s = np.cos(heading_rad), np.sin(heading_rad)
+    d = np.asarray(points_xy_m, dtype=np.float64) - (x_m, y_m)
+    return np.stack([d[..., 0] * c + d[..., 1] * s, -d[..., 0] * s + d[..., 1] * c], axis=-1)
+
+
+def history_features(states: np.ndarray, current: int, length: int, stride: int) -> np.ndarray:
+    """(length, 5) float32 features of rows current - (length-1)*stride ... current of an (N, 11) state array.
+
+    Steps before the first row repeat the first row (an episode's start looks like standing still).
+    """
+    rows = np.clip(current - stride * np.arange(length - 1, -1, -1), 0, None)
+    now = states[current]
+    heading_now = now[COLUMNS["heading_rad"]]
+    theta = np.angle(np.exp(1j * (states[rows, COLUMNS["heading_rad"]] - heading_now)))
+    target = to_ego_frame(states[rows][:, [COLUMNS["target_x_m"], COLUMNS["target_y_m"]]],
+                          now[COLUMNS["x_m"]], now[COLUMNS["y_m"]], heading_now)
+    ego_xy = to_ego_frame(states[rows][:, [COLUMNS["x_m"], COLUMNS["y_m"]]],
+                          now[COLUMNS["x_m"]], now[COLUMNS["y_m"]], heading_now)
+    vector = target - ego_xy
+    vector /= np.maximum(np.linalg.norm(vector, axis=1, keepdims=True), 1e-6)
+    return np.column_stack([theta, states[rows, COLUMNS["steer"]], states[rows, COLUMNS["throttle"]],
+                            vector]).astype(np.float32)
+
+
+def target_point_ego(states: np.ndarray, current: int) -> np.ndarray:
+    """(2,) float32 target point of row `current` in its own ego frame."""
+    now = states[current]
+    point = (now[COLUMNS["target_x_m"]], now[COLUMNS["target_y_m"]])
+    return to_ego_frame(np.array(point), now[COLUMNS["x_m"]], now[COLUMNS["y_m"]],
+                        now[COLUMNS["heading_rad"]]).astype(np.float32)
+
+
+def future_waypoints(states: np.ndarray, current: int, count: int, stride: int) -> np.ndarray | None:
+    """(count, 2) float32 ego positions stride, 2*stride, ... rows ahead, in the current ego frame;
+    None when the episode ends before the last one."""
+    rows = current + stride * np.arange(1, count + 1)
+    if rows[-1] >= len(states):
+        return None
+    now = states[current]
+    return to_ego_frame(states[rows][:, [COLUMNS["x_m"], COLUMNS["y_m"]]], now[COLUMNS["x_m"]], now[COLUMNS["y_m"]],
+                        now[COLUMNS["heading_rad"]]).astype(np.float32)
+
+
+def next_target(route: Route, route_index: int) -> tuple[np.ndarray, int]:
+    """The route's next sparse target point ahead of a dense route index (world xy) and its command,
+    as the leaderboard hands them to an agent: the first target at least 4 m ahead, else the goal."""
+    ahead = np.flatnonzero(route.target_point_index >= route_index + 4)
+    k = int(ahead[0]) if len(ahead) else len(route.target_xy_m) - 1
+    return route.target_xy_m[k], int(route.target_commands[k])
