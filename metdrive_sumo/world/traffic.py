@@ -18,6 +18,8 @@ from metdrive_sumo.types import ActorKind
 DENSITIES = ("empty", "light", "dense")
 MAX_VEHICLES = 200  # keeps the big towns many times faster than real time
 MAX_PEDESTRIANS = 120
+# SUMO's lane changers accept gaps that are too small next to an ego it does not drive itself
+LANE_CHANGE_PARAMETERS = {"lcSpeedGain": "0.3", "lcAssertive": "0.7"}
 
 
 @dataclass(frozen=True)
@@ -129,6 +131,8 @@ class Traffic:
         libsumo.route.add(f"{vid}_r", route.edges)
         libsumo.vehicle.add(vid, f"{vid}_r", typeID=vtype.type_id, depart="now", departPos="random_free",
                             departLane="best", departSpeed="max")
+        for key, value in LANE_CHANGE_PARAMETERS.items():
+            libsumo.vehicle.setParameter(vid, f"laneChangeModel.{key}", value)
 
     def _add_pedestrian(self, random_start: bool) -> None:
         for _ in range(10):
