@@ -172,3 +172,23 @@ def test_population_grows_with_density() -> None:
     with pytest.raises(ValueError, match="unknown traffic density"):
         population_for(context.net, "rush-hour")
     assert np.isfinite(dense.pedestrians)
+
+
+def test_hitting_a_pedestrian_on_the_road_is_a_pedestrian_collision() -> None:
+    context = prepare(RouteJob(net="town02", seed=3, route_length_m=300.0))
+    walk_edge = next(e.getID() for e in context.net.getEdges(withInternal=False) if e.allows("pedestrian"))
+    x_m, y_m = context.route.points_xy_m[40]
+
+    class StandingPedestrian:
+        def on_start(self, job, world) -> None:
+            libsumo.person.add("walker0", walk_edge, 0.0)
+            libsumo.person.appendWaitingStage("walker0", 1000.0)
+
+        def on_step(self, snapshot, control, infractions) -> None:
+            libsumo.person.moveToXY("walker0", "", float(x_m), float(y_m), keepRoute=2)
+
+        def on_end(self, record) -> None: ...
+
+    record = run_route(RouteJob(net="town02", seed=3, route_length_m=300.0, traffic="empty"),
+                       ScriptedAgent(throttle=0.4), [StandingPedestrian()], context)
+    assert any("id=walker0" in text for text in record.infractions["collisions_pedestrian"]), record.infractions

@@ -201,7 +201,7 @@ class SumoWorld:
         if not results:
             return Actors.empty()
         ids = tuple(results)
-        types = [self.traffic.type_by_id.get(r[libsumo.VAR_TYPE], EGO_TYPE) for r in results.values()]
+        types = [self.traffic.describe_type(r[libsumo.VAR_TYPE]) for r in results.values()]
         front_xy = np.array([r[libsumo.VAR_POSITION] for r in results.values()], dtype=np.float64)
         heading = heading_from_sumo_deg([r[libsumo.VAR_ANGLE] for r in results.values()])
         kind = np.array([t.kind for t in types], dtype=np.int8)

@@ -89,6 +89,18 @@ class Traffic:
         self._shares = np.array([t.share for t in VEHICLE_TYPES]) / sum(t.share for t in VEHICLE_TYPES)
         self.type_by_id = {t.type_id: t for t in (*VEHICLE_TYPES, PEDESTRIAN_TYPE, EGO_TYPE)}
 
+    def describe_type(self, type_id: str) -> VehicleType:
+        """The project's description of a SUMO type; types made elsewhere are read from SUMO once."""
+        known = self.type_by_id.get(type_id)
+        if known is None:
+            vclass = libsumo.vehicletype.getVehicleClass(type_id)
+            kind = {"pedestrian": ActorKind.PEDESTRIAN, "bicycle": ActorKind.BICYCLE}.get(vclass, ActorKind.VEHICLE)
+            known = VehicleType(type_id, vclass, libsumo.vehicletype.getLength(type_id),
+                                libsumo.vehicletype.getWidth(type_id), libsumo.vehicletype.getHeight(type_id),
+                                tuple(libsumo.vehicletype.getColor(type_id)[:3]), 0.0, kind)
+            self.type_by_id[type_id] = known
+        return known
+
     @staticmethod
     def define_types() -> None:
         """Create the vehicle and pedestrian types in the running simulation."""
