@@ -77,13 +77,13 @@ def read_snapshot(ego_id: str, traffic: Traffic) -> Snapshot:
     """The ego car and its context as a Snapshot (vehicle positions are front bumpers: moved to centres)."""
     results = dict(libsumo.vehicle.getContextSubscriptionResults(ego_id))
     results.pop(ego_id, None)
-    me = traffic.kind_of_type[libsumo.vehicle.getTypeID(ego_id)]
+    me = traffic.type_by_id[libsumo.vehicle.getTypeID(ego_id)]
     heading = float(heading_from_sumo_deg(libsumo.vehicle.getAngle(ego_id)))
     front_x, front_y = libsumo.vehicle.getPosition(ego_id)
     ego = EgoState(front_x - math.cos(heading) * me.length_m / 2, front_y - math.sin(heading) * me.length_m / 2,
                    heading, libsumo.vehicle.getSpeed(ego_id), length_m=me.length_m, width_m=me.width_m,
                    height_m=me.height_m)
-    types = [traffic.kind_of_type[r[libsumo.VAR_TYPE]] for r in results.values()]
+    types = [traffic.type_by_id[r[libsumo.VAR_TYPE]] for r in results.values()]
     headings = np.asarray(heading_from_sumo_deg([r[libsumo.VAR_ANGLE] for r in results.values()]), dtype=np.float64)
     kind = np.array([t.kind for t in types], dtype=np.int8)
     length = np.array([t.length_m for t in types])
