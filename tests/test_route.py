@@ -112,8 +112,9 @@ def test_lane_change_before_a_left_turn_is_smooth(nets: dict[str, sumolib.net.Ne
     x = route.points_xy_m[on_edge, 0]
     assert np.all(np.diff(x) <= 1e-9) and np.abs(np.diff(x)).max() < 0.2  # drifts left, no jump
     y = route.points_xy_m[on_edge, 1]
-    end_y = net.getLane("B1B2_2").getShape()[-1][1]
-    assert np.all(x[y >= end_y - 20.0] == x[-1]) and np.any(x[y >= end_y - 50.0] != x[-1])  # 20 m before the end
+    start_y = net.getLane("B1B2_1").getShape()[0][1]
+    assert x[0] != x[-1]  # early in the edge: 10 m in, over 30 m, far from the queue at its end
+    assert np.allclose(x[y <= start_y + 10.0 - 1e-6], x[0]) and np.allclose(x[y >= start_y + 40.0 + 1e-6], x[-1])
 
 
 def test_route_through_joins_distant_edges_and_start_position(net: sumolib.net.Net) -> None:

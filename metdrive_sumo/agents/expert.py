@@ -26,7 +26,7 @@ class ExpertConfig:
     max_lateral_accel_mps2: float = 2.0
     max_accel_mps2: float = 1.5
     comfortable_decel_mps2: float = 2.5
-    stop_margin_m: float = 1.5  # front bumper to stop line when waiting at a light
+    stop_margin_m: float = 2.5  # front bumper to stop line when waiting at a light
     standstill_gap_m: float = 4.0  # bumper to bumper behind a stopped actor
     time_gap_s: float = 1.2
     yellow_max_decel_mps2: float = 3.5  # stop for yellow only if this suffices
@@ -61,7 +61,9 @@ class ExpertAgent:
         curve_speed = np.sqrt(self.config.max_lateral_accel_mps2 / np.maximum(curvature, 1e-4))
         self._speed_cap_mps = np.minimum(self._speed_cap_mps, curve_speed)
         inside = np.array([lane.startswith(":") for lane in route.lane_ids])
-        self._near_junction = np.convolve(inside, np.ones(2 * JUNCTION_ZONE_M + 1), mode="same") > 0
+        lane_change = np.array([a != b and not a.startswith(":") and not b.startswith(":")
+                                for a, b in zip(route.lane_ids, route.lane_ids[1:] + route.lane_ids[-1:])])
+        self._near_junction = np.convolve(inside | lane_change, np.ones(2 * JUNCTION_ZONE_M + 1), mode="same") > 0
         self._moving_time_s = 0.0  # last time the ego moved
         self._yellow_decisions: dict[tuple[str, int], bool] = {}  # light -> stop for this yellow
         changes = np.flatnonzero(np.diff(np.concatenate([[False], inside, [False]]).astype(np.int8)))
@@ -155,8 +157,11 @@ class ExpertAgent:
         forward = np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
         relative = actors.xy_m - (ego.x_m, ego.y_m)
         ahead_m = relative @ forward
+        lateral_m = relative @ np.array([-forward[1], forward[0]])
         same_direction = np.cos(actors.heading_rad - ego.heading_rad) > 0.85
-        candidates = ~((ahead_m < -1.0) & same_direction) & (ahead_m > -ego.length_m)
+        follower = (ahead_m < -1.0) & same_direction & (np.abs(lateral_m) < ego.width_m)
+        # vehicles behind in other lanes stay: the route may change lanes in front of them
+        candidates = ~follower & ((ahead_m > -ego.length_m) | (same_direction & (ahead_m > -30.0)))
         candidates &= np.hypot(relative[:, 0], relative[:, 1]) < horizon_m + 15.0
         obstacles: list[tuple[float, float]] = []
         if not np.any(candidates):

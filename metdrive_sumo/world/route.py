@@ -23,8 +23,9 @@ VCLASS = "passenger"
 POINT_SPACING_M = 1.0
 TARGET_SPACING_M = 50.0
 APPROACH_M = 20.0  # a turn command starts this far before the junction
-LANE_CHANGE_M = 30.0  # a lane change is spread over this distance ...
-LANE_CHANGE_END_BEFORE_M = 20.0  # ... and ends this far before the end of the edge
+LANE_CHANGE_START_AFTER_M = 10.0  # a lane change starts this far into the edge (queues form at its end) ...
+LANE_CHANGE_M = 30.0  # ... is spread over this distance ...
+LANE_CHANGE_END_BEFORE_M = 20.0  # ... and ends at the latest this far before the end of the edge
 END_SNAP_M = 0.05  # a remainder shorter than this moves the last point onto the goal
 
 _DIRECTION_COMMAND = {"l": Command.LEFT, "L": Command.LEFT, "t": Command.LEFT,
@@ -233,8 +234,11 @@ def _edge_line(lane_in: Lane, lane_out: Lane, start_frac: float) -> tuple[np.nda
     shape_b = np.asarray(lane_out.getShape(), float)
     frac_b = _cumulative_fraction(shape_b)
     length_m = _shape_length_m(lane_in.getShape())
-    end_f = max(1.0 - LANE_CHANGE_END_BEFORE_M / length_m, 0.7)
-    begin_f = max(start_frac, end_f - LANE_CHANGE_M / length_m)
+    end_limit = max(1.0 - LANE_CHANGE_END_BEFORE_M / length_m, 0.7)
+    begin_f = max(start_frac, min(LANE_CHANGE_START_AFTER_M / length_m, 0.3))
+    end_f = min(begin_f + LANE_CHANGE_M / length_m, end_limit)
+    if end_f - begin_f < 1.0 / length_m:  # no room left on this edge: change over what remains
+        begin_f, end_f = start_frac, max(end_limit, min(start_frac + 1.0 / length_m, 1.0))
     f = np.linspace(begin_f, end_f, max(2, math.ceil((end_f - begin_f) * length_m / 0.5) + 1))
     u = (f - begin_f) / (end_f - begin_f)
     w = (u * u * (3.0 - 2.0 * u))[:, None]

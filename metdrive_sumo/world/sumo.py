@@ -128,6 +128,7 @@ class SumoWorld:
             "--time-to-teleport", str(self.config.time_to_teleport_s),
             "--ignore-route-errors", "true", "--no-step-log", "true", "--no-warnings", "true",
             "--pedestrian.model", "striping", "--default.carfollowmodel", "Krauss",
+            "--lanechange.duration", "2",  # gradual lane changes, watched by the ego, not one-step jumps
         ]
 
     def _add_ego(self) -> None:
