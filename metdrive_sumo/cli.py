@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+from contextlib import nullcontext
 from pathlib import Path
-from typing import NoReturn, Sequence
+from typing import TYPE_CHECKING, NoReturn, Sequence
 
 from rich.console import Console
 from rich.table import Table
@@ -15,6 +16,10 @@ from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.world.traffic import DENSITIES
 
+if TYPE_CHECKING:
+    from metdrive_sumo.data.recorder import Recorder
+
+SENSOR_PRESETS = ("lite", "paper")
 console = Console(soft_wrap=True)
 
 
@@ -48,6 +53,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--traffic", choices=DENSITIES, default="dense")
     run.add_argument("--out", type=Path, default=None, help="results folder (default runs/<net>-seed<S>)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--record", type=Path, metavar="PATH.mcap", help="record the episode to this MCAP file")
+    run.add_argument("--video", type=Path, metavar="OUT.mp4", help="render camera, BEV and map of the episode")
+    run.add_argument("--preset", choices=SENSOR_PRESETS, default="lite", help="sensor rig of --record / --video")
 
     evaluate = commands.add_parser("eval", help="many seeded random routes per net, in parallel workers")
     evaluate.add_argument("--nets", nargs="+", metavar="NET", help="random routes on these nets")
@@ -59,6 +67,22 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--seed", type=int, default=0, help="route i of a net uses seed S+i")
     evaluate.add_argument("--workers", type=int, default=2)
     evaluate.add_argument("--out", type=Path, default=Path("runs/eval"))
+
+    collect = commands.add_parser("collect", help="record expert episodes over many routes: the training dataset")
+    collect.add_argument("--nets", nargs="+", metavar="NET", required=True, help="random routes on these nets")
+    collect.add_argument("--routes", type=int, default=10, help="routes per net")
+    collect.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M")
+    collect.add_argument("--traffic", choices=DENSITIES, default="dense")
+    collect.add_argument("--seed", type=int, default=0, help="route i of a net uses seed S+i")
+    collect.add_argument("--workers", type=int, default=2)
+    collect.add_argument("--out", type=Path, required=True, help="folder of the recorded episodes")
+    collect.add_argument("--preset", choices=SENSOR_PRESETS, default="lite", help="sensor rig")
+    collect.add_argument("--perturb", action="store_true",
+                         help="inject seeded steering bursts (DART-style recovery data; bursts are flagged)")
+
+    render = commands.add_parser("render", help="render a recorded episode to an mp4 video")
+    render.add_argument("recording", type=Path, metavar="REC.mcap")
+    render.add_argument("--out", type=Path, required=True, metavar="OUT.mp4")
 
     nets = commands.add_parser("nets", help="the SUMO towns")
     nets_commands = nets.add_subparsers(dest="nets_command", required=True, parser_class=_Parser)
@@ -77,15 +101,42 @@ def _run(args: argparse.Namespace) -> None:
     job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
                    traffic=args.traffic)
     agent = make_agent(args.agent)
+    recorder = _recorder(args, agent)  # bad paths fail before the net loads
     context = prepare(job)
     out_path = (args.out or Path("runs") / f"{net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
     console.print(f"{args.net}: route of {context.route.length_m:.0f} m, {args.traffic} traffic, seed {args.seed}, "
                   f"agent {args.agent}")
-    record = run_route(job, agent, [] if args.quiet else [ProgressBar()], context)
-    out_path.unlink(missing_ok=True)
-    append_record(out_path, record, total_routes=1)
-    _print_record(record)
-    console.print(f"results: {out_path}")
+    callbacks = [] if args.quiet else [ProgressBar()]
+    try:
+        with recorder or nullcontext():
+            record = run_route(job, agent, callbacks + ([recorder] if recorder else []), context)
+        out_path.unlink(missing_ok=True)
+        append_record(out_path, record, total_routes=1)
+        _print_record(record)
+        console.print(f"results: {out_path}")
+        if args.record:
+            console.print(f"recording: {args.record}")
+        if args.video:
+            from metdrive_sumo.data.video import render
+
+            console.print(f"video: {args.video} ({render(recorder.path, args.video)} frames)")
+    finally:
+        if recorder and not args.record:
+            recorder.path.unlink(missing_ok=True)  # the temporary recording behind --video
+
+
+def _recorder(args: argparse.Namespace, agent: object) -> Recorder | None:
+    """A recorder for --record, or for --video alone one writing a temporary file next to the video."""
+    if not (args.record or args.video):
+        return None
+    from metdrive_sumo.data.recorder import Recorder
+    from metdrive_sumo.data.video import check_video_path
+    from metdrive_sumo.sensors import RigConfig
+
+    if args.video:
+        check_video_path(args.video)
+    path = args.record or args.video.with_name(f".{args.video.name}.mcap")
+    return Recorder(path, agent, RigConfig.preset(args.preset))
 
 
 def _print_record(record: RouteRecord) -> None:
@@ -122,6 +173,51 @@ def _eval(args: argparse.Namespace) -> None:
     console.print(f"results: {args.out}")
 
 
+def _collect(args: argparse.Namespace) -> None:
+    import time
+
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from metdrive_sumo.data.collect import CollectedEpisode, PerturbationConfig, collect
+    from metdrive_sumo.evaluation.runner import RouteJob
+    from metdrive_sumo.evaluation.suite import random_route_jobs
+    from metdrive_sumo.world.towns import resolve_net
+
+    if args.routes < 1:
+        raise UsageError(f"collect needs --routes >= 1, got {args.routes}")
+    for net in args.nets:
+        resolve_net(net)  # an unknown or broken net fails before any worker starts
+    jobs = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed)
+    console.print(f"{len(jobs)} episodes, {args.preset} sensors, {args.traffic} traffic, "
+                  f"{'perturbed ' if args.perturb else ''}expert, {args.workers} workers -> {args.out}")
+    started_s, totals = time.perf_counter(), {"sim_s": 0.0, "frames": 0, "perturbed": 0}
+    progress = Progress(TextColumn("[bold]collect"), BarColumn(), MofNCompleteColumn(),
+                        TextColumn("{task.fields[status]}"), TimeElapsedColumn(), console=console)
+
+    def on_episode(job: RouteJob, episode: CollectedEpisode) -> None:
+        totals["sim_s"] += episode.sim_s
+        totals["frames"] += episode.frames
+        totals["perturbed"] += episode.perturbed_frames
+        progress.console.print(f"{episode.path.name}: {episode.status}, {episode.frames} frames, "
+                               f"{episode.sim_s:.0f} s simulated")
+        progress.update(task, advance=1, status=f"{totals['sim_s']:.0f} s simulated")
+
+    with progress:
+        task = progress.add_task("collect", total=len(jobs), status="")
+        collect(jobs, args.out, args.preset, PerturbationConfig() if args.perturb else None, args.workers, on_episode)
+    wall_s = time.perf_counter() - started_s
+    console.print(f"{len(jobs)} episodes, {totals['frames']} frames ({totals['perturbed']} perturbed), "
+                  f"{totals['sim_s']:.0f} s simulated in {wall_s:.0f} s wall "
+                  f"({totals['sim_s'] / wall_s:.1f}x real time)")
+    console.print(f"episodes: {args.out}")
+
+
+def _render(args: argparse.Namespace) -> None:
+    from metdrive_sumo.data.video import render
+
+    console.print(f"video: {args.out} ({render(args.recording, args.out)} frames)")
+
+
 def _nets(args: argparse.Namespace) -> None:
     from metdrive_sumo.world.towns import TOWNS, build_town, town_info
 
@@ -141,7 +237,7 @@ def _nets(args: argparse.Namespace) -> None:
 def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
-        {"run": _run, "eval": _eval, "nets": _nets}[args.command](args)
+        {"run": _run, "eval": _eval, "collect": _collect, "render": _render, "nets": _nets}[args.command](args)
     except (ValueError, OSError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

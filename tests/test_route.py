@@ -206,7 +206,7 @@ def test_route_lane_ids(nets: dict[str, sumolib.net.Net]) -> None:
     left_vias = {c.getViaLaneID() for c in net.getEdge("B0B1").getConnections(net.getEdge("B1A1"))}
     assert left_vias <= lanes  # inside a crossed junction every car lane counts, as CARLA does not judge there
     assert not {lane.getID() for lane in net.getEdge("B1B0").getLanes()} & lanes  # the opposite direction
-    assert not any(lane.startswith(":B2_") for lane in lanes)  # a junction the route does not cross
+    assert not any(lane.startswith(":C1_") for lane in lanes)  # a junction the route does not reach
     assert set(route.lane_ids) <= lanes
 
 

@@ -102,7 +102,8 @@ class ExpertAgent:
         desired_mps = max(float(np.min(np.sqrt(caps**2 + 2 * c.comfortable_decel_mps2 * distance_m))), 0.5)
         free_road = 1.0 - (speed_mps / desired_mps) ** 4
         # (gap to the stop point, its speed, time gap, standstill gap)
-        stops = [(len(self.route.points_xy_m) - 1.0 - front_index, 0.0, 0.0, 0.5)]
+        # the route ends when the ego's centre reaches the goal
+        stops = [(len(self.route.points_xy_m) - 1.0 - snapshot.route_index + 1.0, 0.0, 0.0, 0.5)]
         light_distance_m = self._light_stop_distance(snapshot)
         if light_distance_m is not None:
             stops.append((light_distance_m, 0.0, 0.0, c.stop_margin_m))
@@ -116,7 +117,14 @@ class ExpertAgent:
             wanted_gap_m = standstill_m + max(0.0, speed_mps * time_gap_s + speed_mps * (speed_mps - stop_speed_mps)
                                               / (2 * math.sqrt(c.max_accel_mps2 * c.comfortable_decel_mps2)))
             interaction = max(interaction, (wanted_gap_m / max(gap_m, 0.1)) ** 2)
-        return c.max_accel_mps2 * (free_road - interaction)
+        accel_mps2 = c.max_accel_mps2 * (free_road - interaction)
+        for gap_m, stop_speed_mps, time_gap_s, standstill_m in stops:
+            if stop_speed_mps == 0.0 and time_gap_s == 0.0:  # a fixed stop point: never roll past it
+                room_m = gap_m - standstill_m
+                needed_mps2 = speed_mps**2 / (2 * max(room_m, 0.05))
+                if room_m <= 0.05 or needed_mps2 > 0.5 * c.comfortable_decel_mps2:
+                    accel_mps2 = min(accel_mps2, -needed_mps2)
+        return accel_mps2
 
     def _light_stop_distance(self, snapshot: Snapshot) -> float | None:
         """Distance to a stop line the ego must stop at: red, or yellow first seen where stopping is comfortable."""

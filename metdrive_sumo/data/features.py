@@ -14,11 +14,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from metdrive_sumo.model.temporal import HISTORY_FEATURES
 from metdrive_sumo.types import Route
 
+HISTORY_FEATURES = ("theta_rad", "steer", "throttle", "dx", "dy")  # the temporal branch's input channels
+
 __all__ = ["HISTORY_FEATURES", "EgoRecord", "ego_records_to_array", "history_features", "target_point_ego",
-           "future_waypoints", "next_target", "to_ego_frame"]
+           "future_waypoints", "next_target", "to_ego_frame", "smooth_controls"]
 
 
 @dataclass(frozen=True)
@@ -71,6 +72,23 @@ def history_features(states: np.ndarray, current: int, length: int, stride: int)
     vector /= np.maximum(np.linalg.norm(vector, axis=1, keepdims=True), 1e-6)
     return np.column_stack([theta, states[rows, COLUMNS["steer"]], states[rows, COLUMNS["throttle"]],
                             vector]).astype(np.float32)
+
+
+def smooth_controls(states: np.ndarray, window: int) -> np.ndarray:
+    """A copy of an (N, 11) state array whose steer, throttle and brake are trailing means over `window` rows.
+
+    Causal (row i averages rows i-window+1 ... i, fewer at the start), so the closed loop can apply it to
+    its own history exactly as training did; the paper averaged its noisy expert controls likewise.
+    """
+    if window < 1:
+        raise ValueError(f"control smoothing window must be >= 1 row, got {window}")
+    smoothed = np.array(states, dtype=np.float64)
+    columns = [COLUMNS["steer"], COLUMNS["throttle"], COLUMNS["brake"]]
+    sums = np.cumsum(np.vstack([np.zeros((1, 3)), smoothed[:, columns]]), axis=0)
+    rows = np.arange(len(smoothed))
+    first = np.maximum(rows - window + 1, 0)
+    smoothed[:, columns] = (sums[rows + 1] - sums[first]) / (rows + 1 - first)[:, None]
+    return smoothed
 
 
 def target_point_ego(states: np.ndarray, current: int) -> np.ndarray:

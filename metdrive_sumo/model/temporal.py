@@ -29,9 +29,10 @@ import math
 import torch
 from torch import nn
 
+from metdrive_sumo.data.features import HISTORY_FEATURES
+
 from .config import ModelConfig
 
-HISTORY_FEATURES = ("theta_rad", "steer", "throttle", "dx", "dy")
 WINDOWS = ("full", "recent", "past")  # all steps, array steps [n/2, n), array steps [0, n/2)
 STREAM_LAYOUTS = {  # temporal_input -> (streams of each encoder, channels per stream)
     "decomposed": ((3, 3), 1),

@@ -372,11 +372,11 @@ def to_ego_frame(points_xy_m: np.ndarray, ego_xy_m: np.ndarray, heading_rad: flo
 
 def route_lane_ids(net: Net, route: Route) -> frozenset[str]:
     """Lanes counted as on route: every car lane of the route's edges and every car lane inside the
-    junctions it crosses (SUMO may place the ego on any overlapping internal lane; CARLA does not
+    junctions it crosses or ends at (SUMO may place the ego on any overlapping internal lane; CARLA does not
     judge lanes inside junctions either)."""
     edges = [net.getEdge(edge_id) for edge_id in route.edges]
     lanes = {lane.getID() for edge in edges for lane in edge.getLanes() if lane.allows(VCLASS)}
-    crossed = {edge.getToNode().getID() for edge in edges[:-1]}
+    crossed = {edge.getToNode().getID() for edge in edges}  # the last: the ego's front ends inside it
     for edge in net.getEdges(withInternal=True):
         if edge.getFunction() == "internal" and edge.getID()[1:].rsplit("_", 1)[0] in crossed:
             lanes.update(lane.getID() for lane in edge.getLanes() if lane.allows(VCLASS))

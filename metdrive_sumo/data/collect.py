@@ -1,0 +1,137 @@
+"""Expert episodes over many towns, seeds and routes, recorded in parallel worker processes: the dataset.
+
+Each route runs in its own process (libsumo allows one simulation per process) and writes one
+MCAP. With perturbation on, a wrapper injects short seeded bursts of steering offset and noise
+into the executed control (DART-style): the expert's recovery afterwards becomes training data,
+while the frames in and right after a burst are flagged ``perturbed`` so the dataset never uses
+them as labels. Recordings keep the raw control signals; averaging the noisy ones, as the paper
+did, happens when samples are built (``EpisodeDataset(control_smoothing_rows=...)``, which uses
+``features.smooth_controls``, causal so the closed loop can do the same).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import sumolib
+
+from metdrive_sumo.agents.base import Agent
+from metdrive_sumo.evaluation.runner import RouteJob, run_route
+from metdrive_sumo.evaluation.suite import net_label
+from metdrive_sumo.sensors import RigConfig
+from metdrive_sumo.types import Control, Route, Snapshot
+
+
+@dataclass(frozen=True)
+class PerturbationConfig:
+    """Bursts of steering offset plus noise, started at random while the ego is moving."""
+
+    bursts_per_min: float = 4.0
+    duration_s: tuple[float, float] = (0.4, 1.0)
+    steer_offset: tuple[float, float] = (0.1, 0.3)  # magnitude, in steer units (1 = full lock); sign random
+    steer_noise_std: float = 0.05
+    settle_s: float = 0.3  # frames this long after a burst are still flagged (the steering needs to unwind)
+    min_speed_mps: float = 2.0
+
+    def __post_init__(self) -> None:
+        if self.bursts_per_min < 0 or self.steer_noise_std < 0 or self.settle_s < 0:
+            raise ValueError("perturbation rates, noise and settle time must be >= 0")
+        if not 0 < self.duration_s[0] <= self.duration_s[1] or not 0 <= self.steer_offset[0] <= self.steer_offset[1]:
+            raise ValueError("perturbation duration_s and steer_offset must be ordered (low, high) ranges")
+
+
+class PerturbedAgent:
+    """Wraps an agent and adds seeded steering bursts to the controls it returns.
+
+    ``perturbed`` tells whether the last returned control was perturbed or the burst is still settling.
+    """
+
+    def __init__(self, inner: Agent, seed: int, config: PerturbationConfig = PerturbationConfig(),
+                 policy_hz: float = 10.0) -> None:
+        self.inner = inner
+        self.name = f"{inner.name}+perturbed"
+        self.config = config
+        self.seed = seed
+        self.policy_hz = policy_hz
+        self.perturbed = False
+
+    @property
+    def last_waypoints(self) -> np.ndarray | None:
+        return getattr(self.inner, "last_waypoints", None)
+
+    def reset(self, net: sumolib.net.Net, route: Route) -> None:
+        self.inner.reset(net, route)
+        self._rng = np.random.default_rng(self.seed)
+        self._burst_left = self._settle_left = 0  # policy steps
+        self._offset = 0.0
+        self.perturbed = False
+
+    def act(self, snapshot: Snapshot) -> Control:
+        control = self.inner.act(snapshot)
+        cfg = self.config
+        if self._burst_left == 0 and self._settle_left == 0 and snapshot.ego.speed_mps >= cfg.min_speed_mps \
+                and self._rng.random() < cfg.bursts_per_min / 60.0 / self.policy_hz:
+            self._burst_left = max(1, round(self._rng.uniform(*cfg.duration_s) * self.policy_hz))
+            self._settle_left = round(cfg.settle_s * self.policy_hz)
+            self._offset = self._rng.choice([-1.0, 1.0]) * self._rng.uniform(*cfg.steer_offset)
+        self.perturbed = self._burst_left > 0 or self._settle_left > 0
+        if self._burst_left > 0:
+            self._burst_left -= 1
+            steer = control.steer + self._offset + self._rng.normal(0.0, cfg.steer_noise_std)
+            return Control(float(np.clip(steer, -1.0, 1.0)), control.throttle, control.brake)
+        self._settle_left = max(0, self._settle_left - 1)
+        return control
+
+
+@dataclass(frozen=True)
+class CollectedEpisode:
+    path: Path
+    frames: int
+    perturbed_frames: int
+    sim_s: float
+    status: str
+
+
+def episode_path(out_dir: Path, job: RouteJob) -> Path:
+    return out_dir / f"{net_label(job.net)}-{job.index:03d}.mcap"
+
+
+def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite",
+                    perturbation: PerturbationConfig | None = None) -> CollectedEpisode:
+    """Drive one job with the expert (perturbed if a config is given) and record it (in this process)."""
+    from metdrive_sumo.agents.expert import ExpertAgent
+    from metdrive_sumo.data.recorder import Recorder
+
+    expert = ExpertAgent()
+    agent = expert if perturbation is None else PerturbedAgent(expert, job.seed, perturbation, job.policy_hz)
+    path = episode_path(out_dir, job)
+    with Recorder(path, agent, RigConfig.preset(preset)) as recorder:
+        record = run_route(job, agent, [recorder])
+    return CollectedEpisode(path, recorder.frames, recorder.perturbed_frames, record.duration_game_s, record.status)
+
+
+def collect(jobs: list[RouteJob], out_dir: Path, preset: str = "lite", perturbation: PerturbationConfig | None = None,
+            workers: int = 2, on_episode: Callable[[RouteJob, CollectedEpisode], None] = lambda job, ep: None,
+            ) -> list[CollectedEpisode]:
+    """Record every job into out_dir, `workers` processes at a time; episodes in job order."""
+    RigConfig.preset(preset)  # a bad preset fails here, before any process starts
+    if workers < 1:
+        raise ValueError(f"collect needs at least one worker, got {workers}")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    results: dict[int, CollectedEpisode] = {}
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context, max_tasks_per_child=1) as pool:
+        pending: dict[Future[CollectedEpisode], int] = {
+            pool.submit(collect_episode, job, out_dir, preset, perturbation): i for i, job in enumerate(jobs)}
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for future in done:
+                i = pending.pop(future)
+                results[i] = future.result()
+                on_episode(jobs[i], results[i])
+    return [results[i] for i in range(len(jobs))]

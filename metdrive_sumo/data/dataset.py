@@ -1,0 +1,243 @@
+"""Recorded episodes (a folder of MCAP files) -> a torch Dataset of training samples.
+
+Reading MCAP per sample would be slow, so a cache is built once per folder, in ``DIR/cache/``,
+and rebuilt whenever the set of ``*.mcap`` files, their sizes or modification times change:
+
+================================ ==================================================================
+manifest.json                    format, content hash, frames, policy rate, rig, shapes, and per
+                                 episode: file, bytes, mtime_ns, sha256, first frame, frames, result
+states.npy                       (N, 11) float64 EgoRecord rows of every frame, episode after episode
+perturbed.npy                    (N,) bool: the control executed on that frame was perturbed
+episodes.npy                     (E + 1,) int64 first frame of each episode, then N
+camera.bin, camera_index.npy     the recorded JPEG bytes back to back, (N + 1,) int64 byte offsets
+bev.bin, bev_index.npy           zstd-compressed (C, H, W) uint8 BEV counts, (N + 1,) offsets
+================================ ==================================================================
+
+Every array is memory-mapped, so opening is instant and random access costs one JPEG decode
+and one small zstd decompression per sample. The content hash is the SHA-256 of the sorted
+``name sha256`` lines of the episode files: the same files give the same hash wherever they lie.
+
+A sample at frame t of an episode is kept when its label window (t, t + K * stride] lies inside
+the episode and no control executed in [t, t + K * stride) was perturbed: the recovery after a
+perturbation burst is learned, the burst itself never shows up in a label.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import tempfile
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import torch
+import zstandard
+
+from metdrive_sumo.data.episode import decode_jpeg_rgb, read_episode
+from metdrive_sumo.data.features import (COLUMNS, future_waypoints, history_features, smooth_controls,
+                                         target_point_ego)
+
+CACHE_FORMAT = 1
+CACHE_DIR = "cache"
+
+
+class DatasetError(ValueError):
+    """A folder that cannot serve as a dataset."""
+
+
+def episode_files(folder: str | Path) -> list[Path]:
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise DatasetError(f"dataset folder not found: {folder}")
+    files = sorted(folder.glob("*.mcap"))
+    if not files:
+        raise DatasetError(f"no .mcap episodes in {folder}")
+    return files
+
+
+def file_sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with path.open("rb") as stream:
+        while block := stream.read(1 << 20):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def content_hash(names_and_digests: list[tuple[str, str]]) -> str:
+    """SHA-256 over the sorted 'name sha256' lines of a set of files."""
+    lines = "".join(f"{name} {digest}\n" for name, digest in sorted(names_and_digests))
+    return hashlib.sha256(lines.encode()).hexdigest()
+
+
+def _stat(path: Path) -> dict[str, int]:
+    stat = path.stat()
+    return {"bytes": stat.st_size, "mtime_ns": stat.st_mtime_ns}
+
+
+def _cache_is_current(cache: Path, files: list[Path]) -> bool:
+    try:
+        manifest = json.loads((cache / "manifest.json").read_text())
+    except (OSError, ValueError):
+        return False
+    recorded = [(e["file"], e["bytes"], e["mtime_ns"]) for e in manifest.get("episodes", [])]
+    return manifest.get("format") == CACHE_FORMAT and recorded == [
+        (f.name, *_stat(f).values()) for f in files]
+
+
+def build_cache(folder: str | Path, force: bool = False) -> dict[str, Any]:
+    """Build (or reuse) the folder's cache and return its manifest."""
+    folder = Path(folder)
+    files = episode_files(folder)
+    cache = folder / CACHE_DIR
+    if not force and _cache_is_current(cache, files):
+        return json.loads((cache / "manifest.json").read_text())
+    staging = Path(tempfile.mkdtemp(dir=folder, prefix=".cache-"))
+    staging.chmod(0o755)
+    try:
+        manifest = _write_cache(staging, files)
+        shutil.rmtree(cache, ignore_errors=True)
+        staging.rename(cache)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    return manifest
+
+
+def _write_cache(staging: Path, files: list[Path]) -> dict[str, Any]:
+    compressor = zstandard.ZstdCompressor(level=3)
+    states, perturbed, starts, episodes = [], [], [0], []
+    camera_offsets, bev_offsets = [0], [0]
+    rig = policy_hz = image_shape = None
+    with (staging / "camera.bin").open("wb") as camera_out, (staging / "bev.bin").open("wb") as bev_out:
+        for path in files:
+            stat = _stat(path)  # before reading: a file replaced meanwhile makes the cache stale, not wrong
+            episode = read_episode(path)
+            if rig is None:
+                rig, policy_hz = episode.rig, episode.info.policy_hz
+                image_shape = list(decode_jpeg_rgb(episode.camera_jpeg[0]).shape)
+            elif (episode.rig, episode.info.policy_hz) != (rig, policy_hz):
+                raise DatasetError(f"{path}: recorded with another sensor rig or policy rate than {files[0].name}")
+            for i, jpeg in enumerate(episode.camera_jpeg):
+                camera_out.write(jpeg)
+                camera_offsets.append(camera_offsets[-1] + len(jpeg))
+                counts = np.rint(episode.bev(i) * rig.bev.max_count).astype(np.uint8)
+                packed = compressor.compress(counts.tobytes())
+                bev_out.write(packed)
+                bev_offsets.append(bev_offsets[-1] + len(packed))
+            states.append(episode.states)
+            perturbed.append(episode.perturbed)
+            starts.append(starts[-1] + len(episode))
+            episodes.append({"file": path.name, **stat, "sha256": file_sha256(path), "first_frame": starts[-2],
+                             "frames": len(episode), "town": episode.info.town, "seed": episode.info.seed,
+                             "route_id": episode.info.route_id, "status": episode.result.get("status", ""),
+                             "perturbed_frames": int(episode.perturbed.sum())})
+    np.save(staging / "states.npy", np.concatenate(states))
+    np.save(staging / "perturbed.npy", np.concatenate(perturbed))
+    np.save(staging / "episodes.npy", np.array(starts, dtype=np.int64))
+    np.save(staging / "camera_index.npy", np.array(camera_offsets, dtype=np.int64))
+    np.save(staging / "bev_index.npy", np.array(bev_offsets, dtype=np.int64))
+    manifest = {
+        "format": CACHE_FORMAT,
+        "content_hash": content_hash([(e["file"], e["sha256"]) for e in episodes]),
+        "frames": starts[-1], "policy_hz": policy_hz, "image_shape_hwc": image_shape,
+        "bev_shape_chw": list(rig.bev.shape), "bev_max_count": rig.bev.max_count,
+        "rig": {"camera": asdict(rig.camera), "lidar": asdict(rig.lidar), "bev": asdict(rig.bev)},
+        "episodes": episodes,
+    }
+    (staging / "manifest.json").write_text(json.dumps(manifest, indent=1))
+    return manifest
+
+
+class EpisodeDataset(torch.utils.data.Dataset):
+    """Training samples from a folder of recorded episodes (see the module docstring for the cache).
+
+    A sample is a dict of float32 tensors: ``image`` (3, H, W) in [0, 1], ``bev`` (C, H, W),
+    ``history`` (history_len, 5) from features.history_features, ``target_point`` (2,) and
+    ``waypoints`` (num_waypoints, 2) in the ego frame (x forward, y left, metres), ``speed_mps`` ().
+    ``control_smoothing_rows`` > 1 averages the history's controls (features.smooth_controls).
+
+    Attributes: ``manifest`` (the cache's manifest.json), ``content_hash``, ``frames`` ((S,) global
+    frame of each sample), ``starts`` ((E + 1,) first frame of each episode, then N), ``states``
+    ((N, 11), smoothed if asked), ``history_stride`` and ``waypoint_stride`` (frames).
+    """
+
+    def __init__(self, folder: str | Path, history_len: int = 8, history_dt_s: float = 0.5,
+                 num_waypoints: int = 4, waypoint_dt_s: float = 0.5, control_smoothing_rows: int = 1) -> None:
+        self.folder = Path(folder)
+        self.manifest = build_cache(self.folder)
+        self.cache = self.folder / CACHE_DIR
+        rate = self.manifest["policy_hz"]
+        self.history_len = history_len
+        self.history_stride = _rows(history_dt_s, rate, "history_dt_s")
+        self.num_waypoints = num_waypoints
+        self.waypoint_stride = _rows(waypoint_dt_s, rate, "waypoint_dt_s")
+        self.starts = np.load(self.cache / "episodes.npy")
+        states = np.load(self.cache / "states.npy")
+        self.states = states if control_smoothing_rows == 1 else np.concatenate([
+            smooth_controls(states[a:b], control_smoothing_rows) for a, b in zip(self.starts[:-1], self.starts[1:])])
+        self.frames = self._sample_frames(np.load(self.cache / "perturbed.npy"))
+        self._files: dict[str, np.ndarray] | None = None  # memory maps, opened per process on first use
+
+    @property
+    def content_hash(self) -> str:
+        return self.manifest["content_hash"]
+
+    def _sample_frames(self, perturbed: np.ndarray) -> np.ndarray:
+        """Global frame indices whose label window lies inside their episode and is free of perturbation."""
+        horizon = self.num_waypoints * self.waypoint_stride
+        perturbed_before = np.concatenate([[0], np.cumsum(perturbed)])  # perturbed frames in [0, i)
+        keep = []
+        for start, end in zip(self.starts[:-1].tolist(), self.starts[1:].tolist()):
+            frames = np.arange(start, max(start, end - horizon))
+            keep.append(frames[perturbed_before[frames + horizon] == perturbed_before[frames]])
+        return np.concatenate(keep) if keep else np.zeros(0, np.int64)
+
+    def __len__(self) -> int:
+        return len(self.frames)
+
+    def __getstate__(self) -> dict[str, Any]:  # DataLoader workers reopen the memory maps themselves
+        return {**self.__dict__, "_files": None}
+
+    def _open(self) -> dict[str, Any]:
+        if self._files is None:
+            self._files = {
+                "camera": np.memmap(self.cache / "camera.bin", np.uint8, mode="r"),
+                "camera_index": np.load(self.cache / "camera_index.npy"),
+                "bev": np.memmap(self.cache / "bev.bin", np.uint8, mode="r"),
+                "bev_index": np.load(self.cache / "bev_index.npy"),
+                "unzstd": zstandard.ZstdDecompressor(),
+            }
+        return self._files
+
+    def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
+        frame = int(self.frames[index])
+        files = self._open()
+        episode = int(np.searchsorted(self.starts, frame, side="right")) - 1
+        states = self.states[self.starts[episode]:self.starts[episode + 1]]
+        row = frame - int(self.starts[episode])
+        a, b = files["camera_index"][frame:frame + 2]
+        bgr = cv2.imdecode(files["camera"][a:b], cv2.IMREAD_COLOR)
+        image = np.stack(cv2.split(bgr)[::-1]).astype(np.float32)  # (3, H, W) RGB; the fastest way measured
+        image *= 1.0 / 255.0
+        a, b = files["bev_index"][frame:frame + 2]
+        counts = np.frombuffer(files["unzstd"].decompress(files["bev"][a:b]), np.uint8)
+        bev = counts.reshape(self.manifest["bev_shape_chw"]).astype(np.float32)
+        bev *= 1.0 / self.manifest["bev_max_count"]
+        return {
+            "image": torch.from_numpy(image),
+            "bev": torch.from_numpy(bev),
+            "history": torch.from_numpy(history_features(states, row, self.history_len, self.history_stride)),
+            "target_point": torch.from_numpy(target_point_ego(states, row)),
+            "waypoints": torch.from_numpy(future_waypoints(states, row, self.num_waypoints, self.waypoint_stride)),
+            "speed_mps": torch.tensor(states[row, COLUMNS["speed_mps"]], dtype=torch.float32),
+        }
+
+
+def _rows(dt_s: float, policy_hz: float, name: str) -> int:
+    rows = dt_s * policy_hz
+    if rows < 1 or abs(rows - round(rows)) > 1e-6:
+        raise DatasetError(f"{name} = {dt_s} s is not a whole number of frames at {policy_hz} Hz")
+    return round(rows)
