@@ -12,6 +12,7 @@ from rich.console import Console
 from rich.table import Table
 
 from metdrive_sumo.agents.registry import AGENTS
+from metdrive_sumo.model.config import VARIANTS
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.world.traffic import DENSITIES
@@ -46,6 +47,7 @@ def build_parser() -> argparse.ArgumentParser:
     run = commands.add_parser("run", help="drive one route and score it as the CARLA leaderboard")
     run.add_argument("--net", required=True, help="town name (see `nets list`) or a .net.xml / .xodr path")
     run.add_argument("--agent", default="expert", choices=AGENTS, help="who drives")
+    run.add_argument("--checkpoint", type=Path, help="weights of a learned agent (default: the shipped one)")
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M",
                      help="length of the random route in metres")
@@ -61,6 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--nets", nargs="+", metavar="NET", help="random routes on these nets")
     evaluate.add_argument("--scenario", type=Path, help="a route suite in TOML (scenarios/)")
     evaluate.add_argument("--agent", default="expert", choices=AGENTS)
+    evaluate.add_argument("--checkpoint", type=Path, help="weights of a learned agent (default: the shipped one)")
     evaluate.add_argument("--routes", type=int, default=10, help="routes per net")
     evaluate.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M")
     evaluate.add_argument("--traffic", choices=DENSITIES, default="dense")
@@ -79,6 +82,19 @@ def build_parser() -> argparse.ArgumentParser:
     collect.add_argument("--preset", choices=SENSOR_PRESETS, default="lite", help="sensor rig")
     collect.add_argument("--perturb", action="store_true",
                          help="inject seeded steering bursts (DART-style recovery data; bursts are flagged)")
+
+    train = commands.add_parser("train", help="train METDrive (or a baseline/ablation) on recorded episodes")
+    train.add_argument("--data", type=Path, required=True, help="folder of episodes from `collect`")
+    train.add_argument("--out", type=Path, required=True, help="checkpoints, CSV log and loss curve")
+    train.add_argument("--preset", choices=("lite", "paper"), default="lite")
+    train.add_argument("--model", default="metdrive", choices=VARIANTS, help="METDrive, baseline or ablation")
+    train.add_argument("--epochs", type=int, default=7)
+    train.add_argument("--batch-size", type=int, default=32)
+    train.add_argument("--lr", type=_positive_float, default=1e-3)
+    train.add_argument("--val-fraction", type=float, default=0.1, help="share of the episodes held out")
+    train.add_argument("--seed", type=int, default=0)
+    train.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
+    train.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
 
     render = commands.add_parser("render", help="render a recorded episode to an mp4 video")
     render.add_argument("recording", type=Path, metavar="REC.mcap")
@@ -100,7 +116,7 @@ def _run(args: argparse.Namespace) -> None:
 
     job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
                    traffic=args.traffic)
-    agent = make_agent(args.agent)
+    agent = make_agent(args.agent, args.checkpoint)
     recorder = _recorder(args, agent)  # bad paths fail before the net loads
     context = prepare(job)
     out_path = (args.out or Path("runs") / f"{net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
@@ -148,6 +164,7 @@ def _print_record(record: RouteRecord) -> None:
 
 
 def _eval(args: argparse.Namespace) -> None:
+    from metdrive_sumo.agents.registry import make_agent
     from metdrive_sumo.evaluation.runner import prepare
     from metdrive_sumo.evaluation.scenario import load_scenario
     from metdrive_sumo.evaluation.suite import SUMMARY_COLUMNS, random_route_jobs, run_jobs, summary_rows, write_summary
@@ -162,8 +179,10 @@ def _eval(args: argparse.Namespace) -> None:
         group = lambda job: net_label(job.net)  # noqa: E731
     else:
         raise UsageError("eval needs --nets or --scenario")
+    make_agent(args.agent, args.checkpoint)  # a bad agent or checkpoint fails here, before any worker starts
     console.print(f"{len(jobs)} routes, agent {args.agent}, {args.workers} workers")
-    paths = run_jobs(jobs, args.agent, args.out, args.workers, lambda job, record: _print_record(record), group)
+    paths = run_jobs(jobs, args.agent, args.out, args.workers, lambda job, record: _print_record(record), group,
+                     args.checkpoint)
     rows = summary_rows(paths)
     table = Table(*SUMMARY_COLUMNS)
     for row in rows:
@@ -234,10 +253,22 @@ def _nets(args: argparse.Namespace) -> None:
     console.print(table)
 
 
+def _train(args: argparse.Namespace) -> None:
+    from metdrive_sumo.training.train import TrainSettings, train_folder
+
+    settings = TrainSettings(preset=args.preset, variant=args.model, epochs=args.epochs, batch_size=args.batch_size,
+                             lr=args.lr, val_fraction=args.val_fraction, seed=args.seed)
+    result = train_folder(args.data, args.out, settings, resume=args.resume, threads=args.threads)
+    last = result.history[-1] if result.history else {}
+    console.print(f"best checkpoint: {result.best_path}  (last epoch: "
+                  + ", ".join(f"{k} {v:.4g}" for k, v in last.items() if isinstance(v, float)) + ")")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
-        {"run": _run, "eval": _eval, "collect": _collect, "render": _render, "nets": _nets}[args.command](args)
+        {"run": _run, "eval": _eval, "collect": _collect, "train": _train, "render": _render,
+         "nets": _nets}[args.command](args)
     except (ValueError, OSError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

@@ -20,7 +20,7 @@ CHECKPOINT_FORMAT = "metdrive-sumo-checkpoint-1"
 PLAIN_TYPES = (str, int, float, bool, type(None), torch.Tensor)
 
 
-class CheckpointError(Exception):
+class CheckpointError(ValueError):
     """A checkpoint is missing, unreadable, or does not match its own config."""
 
 

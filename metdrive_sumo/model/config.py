@@ -42,8 +42,8 @@ class ModelConfig:
 
     variant: str = "metdrive"
     # inputs
-    image_hw: tuple[int, int] = (64, 256)
-    bev_channels: int = 2
+    image_hw: tuple[int, int] = (96, 320)  # the lite rig's camera (RigConfig.preset("lite"))
+    bev_channels: int = 3  # LiDAR ground + obstacles + the target-point disc, as the rig's BEV
     bev_hw: tuple[int, int] = (128, 128)
     history_len: int = 8  # n ego-state steps, oldest first, current last
     use_speed: bool = False  # TransFuser++-style speed input, embedded into every fusion token
@@ -53,7 +53,7 @@ class ModelConfig:
     image_depths: tuple[int, ...] = (1, 1, 1, 1)
     lidar_depths: tuple[int, ...] = (1, 1, 1, 1)
     fusion_stages: int = 2  # transformer fusion after the last this-many stages
-    image_anchors: tuple[int, int] = (2, 8)
+    image_anchors: tuple[int, int] = (3, 10)  # the stride-32 grid of the 96x320 image
     lidar_anchors: tuple[int, int] = (4, 4)
     fusion_layers: int = 1
     fusion_heads: int = 4

@@ -1,11 +1,13 @@
 """Named presets and :func:`build_model`.
 
 - ``lite``: CPU-sized (the :class:`ModelConfig` defaults): widths 8-64, one block per stage,
-  64x256 image, 2x128x128 BEV, fusion after the last 2 stages, d_model 64.
+  96x320 image and 3x128x128 BEV (the lite sensor rig's camera and BEV with its target channel),
+  fusion after the last 2 stages, d_model 64.
 - ``paper``: TransFuser's backbones, ResNet34 image / ResNet18 LiDAR (widths 64-512), 256x1024
-  image (TransFuser++ camera), 2x256x256 BEV, 4 fusion stages with 8 transformer layers each
-  (TransFuser's GPT), anchors 8x32 / 8x8, 512-d F_g, join MLP 256-128-64. The paper does not give
-  the temporal branch's sizes; we use d_model 128, 2 layers, 8 heads, 256-d F_t.
+  image (TransFuser++ camera) and 3x256x256 BEV (the paper sensor rig's), 4 fusion stages with 8
+  transformer layers each (TransFuser's GPT), anchors 8x32 / 8x8, 512-d F_g, join MLP 256-128-64.
+  The paper does not give the temporal branch's sizes; we use d_model 128, 2 layers, 8 heads,
+  256-d F_t.
 """
 
 from __future__ import annotations

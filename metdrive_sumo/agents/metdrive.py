@@ -1,0 +1,150 @@
+"""The learned driver: a METDrive (or TransFuser baseline) checkpoint behind TransFuser's PID controller.
+
+Every policy step, from the snapshot alone:
+
+1. the route's next target point (:func:`next_target` at the snapshot's ``route_index``, as the
+   leaderboard hands it out) feeds the BEV's target disc and the ``target_point`` input;
+2. the rig of the checkpoint's sensor preset renders camera, LiDAR and BEV; the camera image goes
+   through JPEG at the recordings' quality, as every training image did;
+3. the ego's :class:`EgoRecord` joins a rolling history, from which :mod:`metdrive_sumo.data.features`
+   builds the temporal input exactly as for training (stride and control smoothing from the
+   checkpoint's :class:`InputSpec`);
+4. the network predicts ego-frame waypoints, and :func:`waypoints_to_control` follows them, with
+   TransFuser++'s LiDAR safety box guarding the creep rule.
+
+A non-finite prediction brakes fully (the controller's rule); the agent counts it in
+``non_finite_events`` and logs the first of each episode. It never raises for it.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+import sumolib
+import torch
+
+from metdrive_sumo.control.pid import ControllerConfig, ControllerState, ControlResult, waypoints_to_control
+from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, history_features, next_target,
+                                         smooth_controls, target_point_ego)
+from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint
+from metdrive_sumo.sensors.geometry import TownGeometry
+from metdrive_sumo.sensors.lidar import LidarConfig
+from metdrive_sumo.sensors.rig import SensorFrame, SensorRig
+from metdrive_sumo.training.spec import InputSpec
+from metdrive_sumo.types import Control, EgoState, Route, Snapshot
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class SafetyBox:
+    """TransFuser++'s creep check: LiDAR returns in this box just ahead of the front bumper block a creep."""
+
+    ahead_m: float = 2.5  # beyond the front bumper
+    half_width_fraction: float = 0.8  # of the ego's half width
+    min_height_m: float = 0.5  # above the ground
+    max_height_m: float = 1.5
+
+
+def way_ahead_occupied(points_xyzi: np.ndarray, lidar: LidarConfig, ego: EgoState,
+                       box: SafetyBox = SafetyBox()) -> bool:
+    """True if any sensor-frame LiDAR point (N, >=3) lies in ``box`` in front of ``ego``."""
+    forward_m = points_xyzi[:, 0] + lidar.mount_x_m - ego.length_m / 2
+    left_m = points_xyzi[:, 1] + lidar.mount_y_m
+    height_m = points_xyzi[:, 2] + lidar.mount_z_m
+    inside = ((forward_m > 0.0) & (forward_m < box.ahead_m)
+              & (np.abs(left_m) < box.half_width_fraction * ego.width_m / 2)
+              & (height_m > box.min_height_m) & (height_m < box.max_height_m))
+    return bool(inside.any())
+
+
+def ego_record(snapshot: Snapshot, target_xy_m: np.ndarray, command: int) -> EgoRecord:
+    """The ego of a snapshot as a history row: its pose, speed, last applied inputs and current target."""
+    ego = snapshot.ego
+    return EgoRecord(snapshot.time_s, ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps, ego.steer, ego.throttle,
+                     ego.brake, float(target_xy_m[0]), float(target_xy_m[1]), int(command))
+
+
+def model_inputs(frame: SensorFrame, records: list[EgoRecord], history_len: int, spec: InputSpec,
+                 speed_mps: float) -> dict[str, torch.Tensor]:
+    """A batch of one in the training sample layout, for the last of ``records`` (oldest first)."""
+    states = smooth_controls(ego_records_to_array(records), spec.control_smoothing_rows)
+    current = len(states) - 1
+    rgb = frame.rgb
+    if spec.jpeg_quality:
+        _, jpeg = cv2.imencode(".jpg", rgb[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, spec.jpeg_quality])
+        rgb = cv2.imdecode(jpeg, cv2.IMREAD_COLOR)[..., ::-1]
+    image = rgb.transpose(2, 0, 1).astype(np.float32)
+    image *= 1.0 / 255.0  # as data.dataset does, to the bit
+    sample = {
+        "image": image,
+        "bev": frame.bev,
+        "history": history_features(states, current, history_len, spec.history_stride),
+        "target_point": target_point_ego(states, current),
+        "speed_mps": np.float32(speed_mps),
+    }
+    return {key: torch.as_tensor(np.asarray(value, dtype=np.float32))[None] for key, value in sample.items()}
+
+
+class MetDriveAgent:
+    """Drives with a trained checkpoint (any variant); ``reset`` once per episode.
+
+    ``threads`` sets torch's process-wide thread count (None leaves it). After each ``act``:
+    ``last_waypoints`` is the (K, 2) float32 prediction in the ego frame of that step's snapshot
+    (x forward, y left, metres, ``waypoint_dt_s`` apart; NaN if the network produced NaN),
+    ``last_inputs`` the batch of one the network read and ``last_result`` the controller's
+    :class:`ControlResult` (desired speed, creeping, ...).
+    """
+
+    def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0) -> None:
+        self.name = name
+        self.checkpoint = Path(checkpoint)
+        self.model, self.config, extra = load_checkpoint(self.checkpoint)
+        self.spec = InputSpec.from_checkpoint_extra(extra, str(self.checkpoint))
+        try:
+            self.rig_config = self.spec.rig_config(self.config)
+        except ValueError as error:
+            raise CheckpointError(f"checkpoint {self.checkpoint}: {error}") from error
+        self.controller_config = ControllerConfig(step_dt_s=self.spec.policy_dt_s,
+                                                  waypoint_dt_s=self.config.waypoint_dt_s)
+        if threads is not None:
+            torch.set_num_threads(threads)
+        self.seed = seed
+        self._net: sumolib.net.Net | None = None
+        self.non_finite_events = 0
+        self.last_waypoints: np.ndarray | None = None
+        self.last_inputs: dict[str, torch.Tensor] | None = None
+        self.last_result: ControlResult | None = None
+
+    def reset(self, net: sumolib.net.Net, route: Route) -> None:
+        if net is not self._net:
+            self._rig = SensorRig(self.rig_config, TownGeometry.from_sumolib(net))
+            self._net = net
+        self._route = route
+        self._history: deque[EgoRecord] = deque(maxlen=self.spec.history_rows_for(self.config.history_len))
+        self._controller = ControllerState(self.controller_config)
+        self._rng = np.random.default_rng(self.seed)
+        self.non_finite_events = 0
+        self.last_waypoints = self.last_inputs = self.last_result = None
+
+    def act(self, snapshot: Snapshot) -> Control:
+        target_xy_m, command = next_target(self._route, snapshot.route_index)
+        self._history.append(ego_record(snapshot, target_xy_m, command))
+        frame = self._rig.observe(snapshot, self._rng, target_world_xy_m=target_xy_m)
+        inputs = model_inputs(frame, list(self._history), self.config.history_len, self.spec, snapshot.ego.speed_mps)
+        with torch.inference_mode():
+            waypoints = self.model(inputs)["waypoints"][0].numpy()
+        occupied = way_ahead_occupied(frame.lidar_xyzi, self.rig_config.lidar, snapshot.ego)
+        result = waypoints_to_control(waypoints, snapshot.ego.speed_mps, self._controller, occupied)
+        if result.non_finite_waypoints:
+            self.non_finite_events += 1
+            if self.non_finite_events == 1:
+                log.warning("%s: non-finite waypoints at t=%.1f s: full brake (counted in non_finite_events)",
+                            self.name, snapshot.time_s)
+        self.last_waypoints, self.last_inputs, self.last_result = waypoints, inputs, result
+        return result.control

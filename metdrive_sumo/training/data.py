@@ -1,0 +1,80 @@
+"""What training reads: sample dicts, the episode of every sample, and where they came from.
+
+A sample is a dict of arrays or tensors (as ``metdrive_sumo.data.dataset`` yields them):
+``image`` (3, H, W) float32 in [0, 1], ``bev`` (C, H, W) float32, ``history`` (n, 5),
+``target_point`` (2,) ego frame metres, ``waypoints`` (K, 2) ego frame metres (the labels) and
+``speed_mps`` a scalar. Other keys are ignored.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from metdrive_sumo.model.config import ModelConfig
+from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfig
+from metdrive_sumo.training.spec import InputSpec, sensor_preset_of
+
+SAMPLE_KEYS = ("image", "bev", "history", "target_point", "speed_mps", "waypoints")
+
+
+@dataclass(frozen=True)
+class TrainingData:
+    """Samples with their episode ids (for the split), the dataset's manifest hash and input spec."""
+
+    samples: Dataset
+    episodes: Sequence[str]  # episode id of each sample
+    manifest_hash: str
+    inputs: InputSpec
+
+    def __post_init__(self) -> None:
+        if len(self.episodes) != len(self.samples):
+            raise ValueError(f"{len(self.episodes)} episode ids for {len(self.samples)} samples")
+
+
+def split_by_episode(episodes: Sequence[str], val_fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Sample indices (train, validation): a seeded share of whole episodes is held out, never part of one."""
+    if not 0.0 < val_fraction < 1.0:
+        raise ValueError(f"val_fraction must be in (0, 1), got {val_fraction}")
+    names = sorted(set(episodes))
+    if len(names) < 2:
+        raise ValueError(f"a validation split by episode needs at least 2 episodes, got {len(names)}")
+    count = min(len(names) - 1, max(1, round(val_fraction * len(names))))
+    held_out = set(np.random.default_rng(seed).choice(names, size=count, replace=False).tolist())
+    is_val = np.array([episode in held_out for episode in episodes])
+    return np.flatnonzero(~is_val), np.flatnonzero(is_val)
+
+
+def collate(samples: list[dict]) -> dict[str, torch.Tensor]:
+    """Stack sample dicts into a float32 batch of the model inputs and the waypoint labels."""
+    missing = [key for key in SAMPLE_KEYS if key not in samples[0]]
+    if missing:
+        raise ValueError(f"training samples lack {', '.join(map(repr, missing))} (have {', '.join(samples[0])})")
+    return {key: torch.stack([torch.as_tensor(sample[key], dtype=torch.float32) for sample in samples])
+            for key in SAMPLE_KEYS}
+
+
+def open_training_data(folder: str | Path, config: ModelConfig, history_dt_s: float = 0.5,
+                       control_smoothing_rows: int = 1) -> TrainingData:
+    """A folder of recorded episodes (data.dataset.EpisodeDataset) as training data for ``config``'s model.
+
+    The history is ``config.history_len`` steps ``history_dt_s`` apart; the labels are the model's
+    ``num_waypoints`` waypoints ``waypoint_dt_s`` apart. Each sample's episode is its recording file.
+    """
+    from metdrive_sumo.data.dataset import EpisodeDataset
+
+    dataset = EpisodeDataset(folder, config.history_len, history_dt_s, config.num_waypoints, config.waypoint_dt_s,
+                             control_smoothing_rows)
+    manifest = dataset.manifest
+    rig = RigConfig(CameraConfig(**manifest["rig"]["camera"]), LidarConfig(**manifest["rig"]["lidar"]),
+                    BevConfig(**manifest["rig"]["bev"]))
+    spec = InputSpec(sensor_preset=sensor_preset_of(rig), history_stride=dataset.history_stride,
+                     policy_dt_s=1.0 / manifest["policy_hz"], control_smoothing_rows=control_smoothing_rows)
+    episode_of_sample = np.searchsorted(dataset.starts, dataset.frames, side="right") - 1
+    names = [episode["file"] for episode in manifest["episodes"]]
+    return TrainingData(dataset, [names[e] for e in episode_of_sample], dataset.content_hash, spec)

@@ -1,0 +1,142 @@
+"""The learned agent in the real closed loop (SUMO town02): finite controls, NaN safety, checkpoint errors."""
+
+from __future__ import annotations
+
+import logging
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from metdrive_sumo.agents.metdrive import MetDriveAgent, SafetyBox, way_ahead_occupied
+from metdrive_sumo.agents.registry import AGENTS, default_checkpoint, make_agent
+from metdrive_sumo.evaluation.runner import RouteJob, run_route
+from metdrive_sumo.model import CheckpointError, build_model, save_checkpoint
+from metdrive_sumo.sensors import LidarConfig
+from metdrive_sumo.training.spec import INPUT_SPEC_KEY, InputSpec
+from metdrive_sumo.types import Control, EgoState
+
+JOB = RouteJob(net="town02", seed=1, route_length_m=300.0, traffic="dense")
+
+
+class EpisodeCut(Exception):
+    """Ends the drive after a few seconds (run_route drives to the route's end otherwise)."""
+
+
+class ControlLog:
+    """A run_route callback keeping every applied control, cutting the episode after ``seconds``."""
+
+    def __init__(self, seconds: float) -> None:
+        self.seconds, self.controls = seconds, []
+
+    def on_start(self, job, world) -> None:
+        pass
+
+    def on_step(self, snapshot, control: Control, infractions) -> None:
+        self.controls.append(control)
+        if snapshot.time_s >= self.seconds:
+            raise EpisodeCut
+
+    def on_end(self, record) -> None:
+        pass
+
+
+def drive(agent: MetDriveAgent, seconds: float) -> list[Control]:
+    log = ControlLog(seconds)
+    with pytest.raises(EpisodeCut):
+        run_route(JOB, agent, [log])
+    return log.controls
+
+
+def write_checkpoint(path: Path, variant: str = "metdrive", nan: bool = False, spec: InputSpec | None = InputSpec(),
+                     **overrides) -> Path:
+    torch.manual_seed(0)
+    model = build_model("lite", variant, **overrides)
+    if nan:
+        with torch.no_grad():
+            for parameter in model.parameters():
+                parameter.fill_(math.nan)
+    save_checkpoint(path, model, model.config, {} if spec is None else {INPUT_SPEC_KEY: spec.to_dict()})
+    return path
+
+
+@pytest.fixture(autouse=True)
+def restore_threads():
+    """The agent sets torch's process-wide thread count (to 1); give the next test its own back."""
+    threads = torch.get_num_threads()
+    yield
+    torch.set_num_threads(threads)
+
+
+@pytest.mark.parametrize("variant", ["metdrive", "transfuser"])
+def test_an_untrained_agent_drives_town02_with_finite_controls(tmp_path: Path, variant: str) -> None:
+    agent = make_agent(variant, write_checkpoint(tmp_path / "untrained.pt", variant))
+    assert agent.name == variant and torch.get_num_threads() == 1
+    controls = drive(agent, seconds=3.0)
+    assert len(controls) >= 55  # 0.05 s steps
+    values = np.array([[c.steer, c.throttle, c.brake] for c in controls])
+    assert np.isfinite(values).all() and (np.abs(values[:, 0]) <= 1).all() and (values[:, 1:] >= 0).all()
+    assert agent.non_finite_events == 0
+    assert agent.last_waypoints.shape == (4, 2) and np.isfinite(agent.last_waypoints).all()
+    assert agent.last_inputs["image"].shape == (1, 3, 96, 320) and agent.last_inputs["bev"].shape == (1, 3, 128, 128)
+
+
+def test_nan_network_output_brakes_fully_and_is_counted(tmp_path: Path, caplog: pytest.LogCaptureFixture) -> None:
+    agent = MetDriveAgent(write_checkpoint(tmp_path / "nan.pt", nan=True))
+    with caplog.at_level(logging.WARNING, logger="metdrive_sumo.agents.metdrive"):
+        controls = drive(agent, seconds=1.0)
+    assert controls and all(c == Control(steer=0.0, throttle=0.0, brake=1.0) for c in controls)
+    assert agent.non_finite_events == 10  # one per policy step
+    assert np.isnan(agent.last_waypoints).all() and agent.last_result.non_finite_waypoints
+    assert len([r for r in caplog.records if "non-finite" in r.message]) == 1
+
+
+def test_bad_checkpoints_give_one_clear_error(tmp_path: Path) -> None:
+    with pytest.raises(CheckpointError, match="checkpoint not found"):
+        make_agent("metdrive", tmp_path / "missing.pt")
+    corrupt = tmp_path / "corrupt.pt"
+    corrupt.write_bytes(write_checkpoint(tmp_path / "good.pt").read_bytes()[:5000])
+    with pytest.raises(CheckpointError, match="truncated or corrupt"):
+        make_agent("metdrive", corrupt)
+    with pytest.raises(CheckpointError, match="carries no input spec"):
+        make_agent("metdrive", write_checkpoint(tmp_path / "no-spec.pt", spec=None))
+    with pytest.raises(CheckpointError, match="sensor preset 'paper'"):
+        make_agent("transfuser", write_checkpoint(tmp_path / "paper-rig.pt", spec=InputSpec(sensor_preset="paper")))
+    with pytest.raises(CheckpointError, match="bad input spec"):
+        make_agent("metdrive", _bad_spec_checkpoint(tmp_path))
+    with pytest.raises(ValueError, match="takes no checkpoint"):
+        make_agent("expert", tmp_path / "good.pt")
+    with pytest.raises(ValueError, match="unknown agent"):
+        make_agent("autopilot")
+
+
+def _bad_spec_checkpoint(tmp_path: Path) -> Path:
+    torch.manual_seed(0)
+    model = build_model("lite")
+    path = tmp_path / "bad-spec.pt"
+    save_checkpoint(path, model, model.config, {INPUT_SPEC_KEY: {**InputSpec().to_dict(), "history_stride": 0}})
+    return path
+
+
+def test_registry_names_the_learned_agents_and_their_shipped_checkpoints() -> None:
+    assert AGENTS == ("expert", "metdrive", "transfuser")
+    assert default_checkpoint("metdrive").name == "metdrive-lite.pt"
+    assert default_checkpoint("transfuser").parts[-2:] == ("checkpoints", "transfuser-lite.pt")
+    with pytest.raises(ValueError, match="no checkpoint"):
+        default_checkpoint("expert")
+
+
+def test_creep_safety_box_sees_only_points_just_ahead_above_the_ground() -> None:
+    lidar, ego = LidarConfig(), EgoState(0.0, 0.0, 0.0, 0.0, length_m=4.6, width_m=1.9)
+    front_m = ego.length_m / 2 - lidar.mount_x_m  # the front bumper in the sensor frame
+
+    def point(forward_m: float, left_m: float, height_m: float) -> np.ndarray:
+        return np.array([[front_m + forward_m, left_m, height_m - lidar.mount_z_m, 0.5]], np.float32)
+
+    assert way_ahead_occupied(point(1.0, 0.0, 1.0), lidar, ego)
+    assert not way_ahead_occupied(np.zeros((0, 4), np.float32), lidar, ego)
+    for forward_m, left_m, height_m in [(-0.5, 0.0, 1.0), (SafetyBox().ahead_m + 0.5, 0.0, 1.0), (1.0, 1.5, 1.0),
+                                        (1.0, 0.0, 0.1), (1.0, 0.0, 2.0)]:
+        assert not way_ahead_occupied(point(forward_m, left_m, height_m), lidar, ego), (forward_m, left_m, height_m)

@@ -1,0 +1,193 @@
+"""Training on a tiny real dataset: two expert episodes in town02, recorded to MCAP and read by EpisodeDataset."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from torch.utils.data import Subset
+
+from metdrive_sumo.agents.expert import ExpertAgent
+from metdrive_sumo.agents.metdrive import MetDriveAgent
+from metdrive_sumo.data.recorder import Recorder
+from metdrive_sumo.evaluation.runner import RouteJob, run_route
+from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, model_config, save_checkpoint
+from metdrive_sumo.training.data import TrainingData, collate, open_training_data, split_by_episode
+from metdrive_sumo.training.spec import INPUT_SPEC_KEY, InputSpec
+from metdrive_sumo.training.train import TrainSettings, lr_factor, train, train_folder
+
+JOBS = (RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="light"),  # 207 m, about 28 s
+        RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="empty", route_id="1", index=1))
+SHADOWED_FRAMES = 60  # the learned agent acts beside the expert on the first 6 s of the first episode
+
+
+class ShadowedExpert:
+    """The expert drives; an untrained learned agent acts on the same snapshots and keeps what it fed its network."""
+
+    name = "expert"
+
+    def __init__(self, learned: MetDriveAgent) -> None:
+        self.expert, self.learned, self.inputs = ExpertAgent(), learned, []
+
+    def reset(self, net, route) -> None:
+        self.expert.reset(net, route)
+        self.learned.reset(net, route)
+
+    def act(self, snapshot):
+        if len(self.inputs) < SHADOWED_FRAMES:
+            self.learned.act(snapshot)
+            self.inputs.append(self.learned.last_inputs)
+        return self.expert.act(snapshot)
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str, torch.Tensor]]]:
+    """The episode folder and the inputs the closed loop built on the shadowed frames."""
+    root = tmp_path_factory.mktemp("training")
+    torch.manual_seed(0)
+    model = build_model("lite")
+    save_checkpoint(root / "untrained.pt", model, model.config, {INPUT_SPEC_KEY: InputSpec().to_dict()})
+    shadow = ShadowedExpert(MetDriveAgent(root / "untrained.pt"))
+    for job, agent in zip(JOBS, (shadow, ExpertAgent())):
+        with Recorder(root / "episodes" / f"town02-{job.index:03d}.mcap", agent) as recorder:
+            run_route(job, agent, [recorder])
+    return root / "episodes", shadow.inputs
+
+
+@pytest.fixture(scope="module")
+def data(recorded) -> TrainingData:
+    return open_training_data(recorded[0], model_config("lite"))
+
+
+def tiny(data: TrainingData, per_episode: int) -> TrainingData:
+    """``per_episode`` samples 2.5 s apart from each episode, from standstill to cruising."""
+    rows = [i for name in sorted(set(data.episodes))
+            for i in [j for j, e in enumerate(data.episodes) if e == name][:25 * per_episode:25]]
+    return TrainingData(Subset(data.samples, rows), [data.episodes[i] for i in rows], data.manifest_hash, data.inputs)
+
+
+@pytest.fixture(autouse=True)
+def one_thread():
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+def test_the_closed_loop_feeds_the_network_exactly_what_training_reads(recorded, data) -> None:
+    _, closed_loop = recorded
+    first_episode = [i for i, e in enumerate(data.episodes) if e == "town02-000.mcap"]
+    assert data.inputs == InputSpec(sensor_preset="lite", history_stride=5, policy_dt_s=0.1)
+    frames = data.samples.frames
+    checked = 0
+    for index in first_episode:
+        frame = int(frames[index])
+        if frame >= SHADOWED_FRAMES:
+            break
+        sample = data.samples[index]
+        for key in ("image", "bev", "target_point", "speed_mps"):
+            assert torch.equal(closed_loop[frame][key][0], sample[key]), (key, frame)
+        torch.testing.assert_close(closed_loop[frame]["history"][0], sample["history"], rtol=0, atol=1e-6)
+        checked += 1
+    assert checked == SHADOWED_FRAMES  # every shadowed frame has labels and was compared
+
+
+def test_training_samples_follow_the_contract(data) -> None:
+    batch = collate([data.samples[i] for i in (0, 50, 100)])
+    config = model_config("lite")
+    assert batch["image"].shape == (3, 3, *config.image_hw) and 0 <= batch["image"].min() <= batch["image"].max() <= 1
+    assert batch["bev"].shape == (3, config.bev_channels, *config.bev_hw)
+    assert batch["history"].shape == (3, config.history_len, 5) and batch["waypoints"].shape == (3, 4, 2)
+    assert batch["waypoints"][-1, -1, 0] > 5.0  # under way: 2 s ahead lies metres forward
+    with pytest.raises(ValueError, match="lack 'waypoints'"):
+        collate([{key: value for key, value in data.samples[0].items() if key != "waypoints"}])
+
+
+def test_validation_split_holds_out_whole_episodes() -> None:
+    episodes = [f"e{i // 7}" for i in range(70)]  # 10 episodes of 7 samples
+    train_rows, val_rows = split_by_episode(episodes, 0.2, seed=3)
+    assert len(val_rows) == 14 and len(train_rows) == 56
+    assert not {episodes[i] for i in train_rows} & {episodes[i] for i in val_rows}
+    assert np.array_equal(split_by_episode(episodes, 0.2, seed=3)[1], val_rows)
+    assert not np.array_equal(split_by_episode(episodes, 0.2, seed=4)[1], val_rows)
+    with pytest.raises(ValueError, match="at least 2 episodes"):
+        split_by_episode(["only"] * 5, 0.2, seed=0)
+
+
+def test_learning_rate_warms_up_then_follows_a_cosine() -> None:
+    factors = [lr_factor(step, total_steps=100, warmup_steps=10, final_fraction=0.1) for step in range(100)]
+    assert factors[0] == pytest.approx(0.1) and factors[9] == pytest.approx(1.0)
+    assert factors[10] == pytest.approx(1.0) and factors[55] == pytest.approx(0.55)
+    assert all(a >= b for a, b in zip(factors[10:], factors[11:])) and factors[-1] > 0.1
+    assert lr_factor(100, 100, 10, 0.1) == pytest.approx(0.1)
+
+
+def test_training_overfits_a_tiny_real_dataset(data, tmp_path) -> None:
+    """4 frames, one full batch per epoch: the fit ends far better than any constant trajectory could."""
+    small = tiny(data, per_episode=4)
+    settings = TrainSettings(epochs=24, batch_size=4, lr=2e-3, final_lr_fraction=1.0, val_fraction=0.5, seed=0,
+                             model_overrides={"dropout": 0.0})
+    result = train(small, tmp_path, settings, threads=1, quiet=True)
+    held_out = load_checkpoint(result.last_path)[2]["dataset"]["val_episodes"]
+    waypoints = torch.stack([small.samples[i]["waypoints"] for i, e in enumerate(small.episodes) if e not in held_out])
+    best_constant_l1 = (waypoints - waypoints.median(dim=0).values).abs().mean().item()
+    assert result.history[0]["train_l1"] > 2.0
+    assert result.history[-1]["train_l1"] < 0.4 * best_constant_l1
+    assert all(np.isfinite(row["val_ade_m"]) and row["train_tg"] < 1.0 for row in result.history)
+
+
+def test_checkpoints_carry_config_inputs_dataset_and_revision(data, tmp_path) -> None:
+    small = tiny(data, per_episode=4)
+    result = train(small, tmp_path, TrainSettings(epochs=2, batch_size=4, val_fraction=0.5, variant="transfuser"),
+                   threads=1, quiet=True)
+    for path in (result.best_path, result.last_path):
+        model, config, extra = load_checkpoint(path)
+        assert config == model_config("lite", "transfuser") and model.temporal is None
+        assert extra["dataset"]["manifest_hash"] == data.manifest_hash == data.samples.content_hash
+        assert InputSpec.from_checkpoint_extra(extra, str(path)) == data.inputs
+        assert extra["settings"]["variant"] == "transfuser" and len(extra["code_revision"]) >= 7
+    best_epoch = min(result.history, key=lambda row: row["val_ade_m"])["epoch"]
+    best_extra = load_checkpoint(result.best_path)[2]
+    assert best_extra["epoch"] == best_epoch and "training_state" not in best_extra
+    with open(tmp_path / "train_log.csv", newline="") as file:
+        rows = list(csv.DictReader(file))
+    assert [int(row["epoch"]) for row in rows] == [1, 2]
+    assert float(rows[-1]["val_ade_m"]) == pytest.approx(result.history[-1]["val_ade_m"], rel=1e-5)
+    assert (tmp_path / "loss_curve.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_resume_continues_exactly_as_an_uninterrupted_run(data, tmp_path) -> None:
+    small = tiny(data, per_episode=4)
+    settings = TrainSettings(epochs=2, batch_size=2, val_fraction=0.5, seed=5)
+    whole = train(small, tmp_path / "whole", settings, threads=1, quiet=True)
+    train(small, tmp_path / "parts", settings, threads=1, stop_after=1, quiet=True)
+    assert load_checkpoint(tmp_path / "parts" / "last.pt")[2]["epoch"] == 1
+    resumed = train(small, tmp_path / "parts", settings, resume=True, threads=1, quiet=True)
+    timing = ("train_samples_per_s", "epoch_s")
+    assert [{k: v for k, v in row.items() if k not in timing} for row in resumed.history] == \
+           [{k: v for k, v in row.items() if k not in timing} for row in whole.history]
+    whole_weights = load_checkpoint(whole.last_path)[0].state_dict()
+    resumed_weights = load_checkpoint(resumed.last_path)[0].state_dict()
+    assert all(torch.equal(whole_weights[name], resumed_weights[name]) for name in whole_weights)
+
+    with pytest.raises(CheckpointError, match="settings differ"):
+        train(small, tmp_path / "parts", TrainSettings(epochs=2, batch_size=2, val_fraction=0.5, seed=6),
+              resume=True, threads=1, quiet=True)
+    with pytest.raises(CheckpointError, match="not found"):
+        train(small, tmp_path / "nothing", settings, resume=True, threads=1, quiet=True)
+
+
+def test_bad_training_input_is_a_clear_error(data, tmp_path) -> None:
+    small = tiny(data, per_episode=4)
+    with pytest.raises(ValueError, match="do not fill one batch"):
+        train(small, tmp_path, TrainSettings(batch_size=64, val_fraction=0.5), threads=1, quiet=True)
+    paper = TrainingData(small.samples, small.episodes, small.manifest_hash, InputSpec(sensor_preset="paper"))
+    with pytest.raises(ValueError, match="sensor preset 'paper'"):
+        train(paper, tmp_path, TrainSettings(val_fraction=0.5), threads=1, quiet=True)
+    with pytest.raises(ValueError, match="unknown model preset"):
+        train(small, tmp_path, TrainSettings(preset="huge", val_fraction=0.5), threads=1, quiet=True)
+    with pytest.raises(ValueError, match="no .mcap episodes"):
+        train_folder(tmp_path, tmp_path / "out", quiet=True)
