@@ -15,13 +15,7 @@ from metdrive_sumo.model.losses import temporal_guidance_loss
 SMALL = {"image_hw": (32, 128), "bev_hw": (64, 64), "dropout": 0.0}  # lite layout, faster to test
 
 
-@pytest.fixture(autouse=True)
-def one_thread():
-    """Tiny tensors: one thread is faster and immune to a busy shared machine."""
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
 def make_batch(config: ModelConfig, batch: int, seed: int = 0) -> dict[str, torch.Tensor]:

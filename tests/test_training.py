@@ -69,12 +69,7 @@ def tiny(data: TrainingData, per_episode: int) -> TrainingData:
     return TrainingData(Subset(data.samples, rows), [data.episodes[i] for i in rows], data.manifest_hash, data.inputs)
 
 
-@pytest.fixture(autouse=True)
-def one_thread():
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
 def test_the_closed_loop_feeds_the_network_exactly_what_training_reads(recorded, data) -> None:
