@@ -15,12 +15,12 @@ from metdrive_sumo.agents.registry import AGENTS
 from metdrive_sumo.model.config import VARIANTS
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
+from metdrive_sumo.sensors.rig import SENSOR_PRESETS
 from metdrive_sumo.world.traffic import DENSITIES
 
 if TYPE_CHECKING:
     from metdrive_sumo.data.recorder import Recorder
 
-SENSOR_PRESETS = ("lite", "paper")
 console = Console(soft_wrap=True)
 
 
@@ -88,13 +88,23 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--out", type=Path, required=True, help="checkpoints, CSV log and loss curve")
     train.add_argument("--preset", choices=("lite", "paper"), default="lite")
     train.add_argument("--model", default="metdrive", choices=VARIANTS, help="METDrive, baseline or ablation")
-    train.add_argument("--epochs", type=int, default=7)
+    train.add_argument("--epochs", type=int, default=4)
     train.add_argument("--batch-size", type=int, default=32)
     train.add_argument("--lr", type=_positive_float, default=1e-3)
     train.add_argument("--val-fraction", type=float, default=0.1, help="share of the episodes held out")
     train.add_argument("--seed", type=int, default=0)
     train.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
     train.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
+
+    pipeline = commands.add_parser("pipeline", help="collect + train + install: an empty folder to a checkpoint")
+    pipeline.add_argument("--out", type=Path, required=True, help="episodes in OUT/episodes, training in OUT/MODEL")
+    pipeline.add_argument("--model", default="metdrive", choices=VARIANTS)
+    pipeline.add_argument("--routes", type=int, default=4, help="perturbed expert routes of 1 km per training town")
+    pipeline.add_argument("--epochs", type=int, default=4)
+    pipeline.add_argument("--seed", type=int, default=0)
+    pipeline.add_argument("--workers", type=int, default=2, help="collect processes")
+    pipeline.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
+    pipeline.add_argument("--install", type=Path, metavar="PT", help="copy the best checkpoint here")
 
     render = commands.add_parser("render", help="render a recorded episode to an mp4 video")
     render.add_argument("recording", type=Path, metavar="REC.mcap")
@@ -264,10 +274,30 @@ def _train(args: argparse.Namespace) -> None:
                   + ", ".join(f"{k} {v:.4g}" for k, v in last.items() if isinstance(v, float)) + ")")
 
 
+def _pipeline(args: argparse.Namespace) -> None:
+    """The lite recipe end to end: `collect` on the training towns, `train`, then install the best checkpoint."""
+    import shutil
+
+    from metdrive_sumo.data.collect import TRAINING_TOWNS
+
+    episodes, training = args.out / "episodes", args.out / args.model
+    _collect(argparse.Namespace(nets=list(TRAINING_TOWNS), routes=args.routes, route_length=1000.0, traffic="dense",
+                                seed=args.seed, workers=args.workers, out=episodes, preset="lite", perturb=True))
+    _train(argparse.Namespace(data=episodes, out=training, preset="lite", model=args.model, epochs=args.epochs,
+                              batch_size=32, lr=1e-3, val_fraction=0.1, seed=args.seed, threads=args.threads,
+                              resume=False))
+    if args.install:
+        args.install.parent.mkdir(parents=True, exist_ok=True)
+        part = args.install.with_name(f".{args.install.name}.part")
+        shutil.copyfile(training / "best.pt", part)
+        part.replace(args.install)
+        console.print(f"installed: {args.install}")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
-        {"run": _run, "eval": _eval, "collect": _collect, "train": _train, "render": _render,
+        {"run": _run, "eval": _eval, "collect": _collect, "train": _train, "pipeline": _pipeline, "render": _render,
          "nets": _nets}[args.command](args)
     except (ValueError, OSError) as error:
         print(f"error: {error}", file=sys.stderr)

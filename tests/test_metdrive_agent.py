@@ -140,3 +140,17 @@ def test_creep_safety_box_sees_only_points_just_ahead_above_the_ground() -> None
     for forward_m, left_m, height_m in [(-0.5, 0.0, 1.0), (SafetyBox().ahead_m + 0.5, 0.0, 1.0), (1.0, 1.5, 1.0),
                                         (1.0, 0.0, 0.1), (1.0, 0.0, 2.0)]:
         assert not way_ahead_occupied(point(forward_m, left_m, height_m), lidar, ego), (forward_m, left_m, height_m)
+
+
+def test_recording_a_learned_agent_renders_each_frame_once(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from metdrive_sumo.data.recorder import Recorder
+    from metdrive_sumo.sensors.camera import Camera
+
+    renders = []
+    render = Camera.render
+    monkeypatch.setattr(Camera, "render", lambda self, snapshot: renders.append(1) or render(self, snapshot))
+    agent = MetDriveAgent(write_checkpoint(tmp_path / "untrained.pt"))
+    log = ControlLog(2.0)
+    with Recorder(tmp_path / "episode.mcap", agent, agent.rig_config) as recorder, pytest.raises(EpisodeCut):
+        run_route(JOB, agent, [recorder, log])
+    assert recorder.frames >= 20 and len(renders) == recorder.frames  # the agent reads the recorder's render

@@ -192,3 +192,33 @@ def test_hitting_a_pedestrian_on_the_road_is_a_pedestrian_collision() -> None:
     record = run_route(RouteJob(net="town02", seed=3, route_length_m=300.0, traffic="empty"),
                        ScriptedAgent(throttle=0.4), [StandingPedestrian()], context)
     assert any("id=walker0" in text for text in record.infractions["collisions_pedestrian"]), record.infractions
+
+
+def test_a_vehicle_beside_the_ego_may_not_change_lanes_until_it_is_clear() -> None:
+    # town05 seed 0 starts on g33_g23 in lane 2, the only lane that turns into g23_g22
+    context = prepare(RouteJob(net="town05", seed=0, route_length_m=300.0))
+    with SumoWorld(context.net_path, context.net, context.route, population_for(context.net, "empty"), 0) as world:
+        expert = ExpertAgent()
+        expert.reset(context.net, context.route)
+        snapshot = world.snapshot
+        while snapshot.route_index < 30:
+            snapshot = world.step(expert.act(snapshot))
+        while snapshot.ego.speed_mps > 0.0:
+            snapshot = world.step(Control(brake=1.0))
+        assert snapshot.ego_lane_id == "g33_g23_2"
+        libsumo.route.add("probe_route", ["g33_g23", "g23_g22"])  # needs lane 2: it must change into the ego's
+        libsumo.vehicle.add("probe", "probe_route", typeID="car_red", departLane="1", departSpeed="0",
+                            departPos=str(libsumo.vehicle.getLanePosition("ego") - 1.0))
+        libsumo.vehicle.setSpeed("probe", 0.0)
+        lanes_beside, modes_beside = set(), set()
+        for _ in range(100):  # 5 s side by side
+            world.step(Control(brake=1.0))
+            lanes_beside.add(libsumo.vehicle.getLaneID("probe"))
+            modes_beside.add(libsumo.vehicle.getLaneChangeMode("probe"))
+        libsumo.vehicle.setSpeed("probe", -1)  # let it go
+        lanes_after = []
+        for _ in range(300):
+            world.step(Control(brake=1.0))
+            lanes_after.append(libsumo.vehicle.getLaneID("probe"))
+    assert lanes_beside == {"g33_g23_1"} and modes_beside == {0}  # no lane changes while beside the ego
+    assert "g33_g23_2" in lanes_after or any(lane.startswith(":g23") for lane in lanes_after)

@@ -32,7 +32,6 @@ from metdrive_sumo.control.pid import ControllerConfig, ControllerState, Control
 from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, history_features, next_target,
                                          smooth_controls, target_point_ego)
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint
-from metdrive_sumo.sensors.geometry import TownGeometry
 from metdrive_sumo.sensors.lidar import LidarConfig
 from metdrive_sumo.sensors.rig import SensorFrame, SensorRig
 from metdrive_sumo.training.spec import InputSpec
@@ -123,7 +122,7 @@ class MetDriveAgent:
 
     def reset(self, net: sumolib.net.Net, route: Route) -> None:
         if net is not self._net:
-            self._rig = SensorRig(self.rig_config, TownGeometry.from_sumolib(net))
+            self._rig = SensorRig.shared(self.rig_config, net)
             self._net = net
         self._route = route
         self._history: deque[EgoRecord] = deque(maxlen=self.spec.history_rows_for(self.config.history_len))

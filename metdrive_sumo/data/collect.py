@@ -27,6 +27,9 @@ from metdrive_sumo.sensors import RigConfig
 from metdrive_sumo.types import Control, Route, Snapshot
 
 
+TRAINING_TOWNS = ("town01", "town03", "town04", "town06", "town07", "town10")  # as the paper; town02/05 held out
+
+
 @dataclass(frozen=True)
 class PerturbationConfig:
     """Bursts of steering offset plus noise, started at random while the ego is moving."""

@@ -30,7 +30,7 @@ from metdrive_sumo.data.features import next_target, to_ego_frame
 from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
 from metdrive_sumo.evaluation.runner import RouteJob
 from metdrive_sumo.evaluation.suite import net_label
-from metdrive_sumo.sensors import RigConfig, SensorRig, TownGeometry
+from metdrive_sumo.sensors import RigConfig, SensorRig
 from metdrive_sumo.types import Control, Snapshot
 from metdrive_sumo.world.sumo import SumoWorld
 
@@ -120,9 +120,9 @@ class Recorder:
     def on_start(self, job: RouteJob, world: SumoWorld) -> None:
         self._part.unlink(missing_ok=True)
         self._route = world.route
-        self._rig = SensorRig(self.rig_config, TownGeometry.from_sumolib(world.net))
+        self._rig = SensorRig.shared(self.rig_config, world.net)  # the agent's own, if it has the same sensors
         self._rng = np.random.default_rng(job.seed)
-        self._steps_per_frame = max(1, round(1.0 / (job.policy_hz * job.step_length_s)))  # as run_route
+        self._steps_per_frame = job.steps_per_action
         self._frames_per_route_line = max(1, round(job.policy_hz))
         self._steps, self.frames, self.perturbed_frames, self._awaiting_control = 0, 0, 0, False
         self._context = foxglove.Context()  # channels live as long as their context
@@ -190,13 +190,13 @@ class Recorder:
         ego, log_time = snapshot.ego, round(snapshot.time_s * 1e9)
         stamp = _timestamp(log_time)
         target_xy, command = next_target(self._route, snapshot.route_index)
-        rgb = self._rig.camera.render(snapshot)
+        rgb = self._rig.image(snapshot)
         ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [
             cv2.IMWRITE_JPEG_QUALITY, self.jpeg_quality,
             cv2.IMWRITE_JPEG_SAMPLING_FACTOR, cv2.IMWRITE_JPEG_SAMPLING_FACTOR_420])  # 2.4x faster than a view
         self._camera.log(CompressedImage(timestamp=stamp, frame_id="camera", data=jpeg.tobytes(), format="jpeg"),
                          log_time=log_time)
-        points = np.ascontiguousarray(self._rig.lidar.scan(snapshot, self._rng), np.float32)
+        points = np.ascontiguousarray(self._rig.scan(snapshot, self._rng), np.float32)
         self._lidar.log(PointCloud(timestamp=stamp, frame_id="lidar", point_stride=4 * len(LIDAR_FIELDS),
                                    fields=self._lidar_fields, data=points.tobytes()), log_time=log_time)
         ego_pose = FrameTransform(timestamp=stamp, parent_frame_id="map", child_frame_id="ego", rotation=_yaw(

@@ -39,6 +39,11 @@ class RouteJob:
     step_length_s: float = 0.05
     policy_hz: float = 10.0
 
+    @property
+    def steps_per_action(self) -> int:
+        """SUMO steps per policy step: the agent acts (and the recorder captures) every this many."""
+        return max(1, round(1.0 / (self.policy_hz * self.step_length_s)))
+
 
 class Callback(Protocol):
     """Hooks on the loop; every method is optional to act on."""
@@ -78,7 +83,6 @@ def run_route(job: RouteJob, agent: Agent, callbacks: list[Callback] = (),
     context = context or prepare(job)
     world_config = WorldConfig(step_length_s=job.step_length_s)
     population = population_for(context.net, job.traffic)
-    steps_per_action = max(1, round(1.0 / (job.policy_hz * job.step_length_s)))
     started_s = clock()
     with SumoWorld(context.net_path, context.net, context.route, population, job.seed, world_config) as world:
         criteria = RouteCriteria(context.route, route_lane_ids(context.net, context.route),
@@ -89,7 +93,7 @@ def run_route(job: RouteJob, agent: Agent, callbacks: list[Callback] = (),
         snapshot, control, step, failure = world.snapshot, Control(brake=1.0), 0, ""
         try:
             while not criteria.finished:
-                if step % steps_per_action == 0:
+                if step % job.steps_per_action == 0:
                     control = agent.act(snapshot)
                 snapshot = world.step(control)
                 infractions = criteria.update(snapshot)

@@ -7,6 +7,7 @@ culls by distance with one vectorised test); traffic-light heads are :class:`Lig
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -186,7 +187,10 @@ class TownGeometry:
 
     @staticmethod
     def from_sumolib(net: sumolib.net.Net) -> TownGeometry:
-        """From a net already read with ``withInternal=True, withPedestrianConnections=True``."""
+        """From a net already read with ``withInternal=True, withPedestrianConnections=True``.
+
+        Built once per net object: the world, the agent's rig and the recorder share it.
+        """
         return _build(net)
 
     def light_boxes(self) -> tuple[Boxes, Boxes]:
@@ -293,6 +297,7 @@ def _shown_link(lane: sumolib.net.lane.Lane) -> tuple[str, int] | None:
     return best.getTLSID(), int(best.getTLLinkIndex())
 
 
+@functools.lru_cache(maxsize=4)
 def _build(net: sumolib.net.Net) -> TownGeometry:
     layers: dict[str, tuple[list[np.ndarray], list[str]]] = {
         k: ([], []) for k in ("lanes", "sidewalks", "crossings", "zebra", "dashed", "solid", "centre", "stop")

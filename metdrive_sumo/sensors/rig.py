@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
+import sumolib
 
 from metdrive_sumo.sensors.bev import BevConfig, lidar_to_bev
 from metdrive_sumo.sensors.camera import Camera, CameraConfig
 from metdrive_sumo.sensors.geometry import TownGeometry
 from metdrive_sumo.sensors.lidar import Lidar, LidarConfig
 from metdrive_sumo.types import Snapshot
+
+SENSOR_PRESETS = ("lite", "paper")  # the names RigConfig.preset knows
 
 
 @dataclass(frozen=True)
@@ -44,20 +48,51 @@ class SensorFrame:
 
 
 class SensorRig:
-    """Camera, LiDAR and BEV of one town; pure functions of the Snapshot (and the rng for LiDAR noise)."""
+    """Camera, LiDAR and BEV of one town; pure functions of the Snapshot (and the rng for LiDAR noise).
+
+    The camera image and (noise-free) LiDAR scan of the last snapshot are kept, read-only, so the
+    agent and the recorder sharing a rig (:meth:`shared`) render each frame once.
+    """
 
     def __init__(self, config: RigConfig, geometry: TownGeometry) -> None:
         self.config = config
         self.camera = Camera(config.camera, geometry)
         self.lidar = Lidar(config.lidar, geometry)
+        self._noise_free = config.lidar.range_noise_std_m == 0 and config.lidar.dropout_probability == 0
+        self._image: tuple[Snapshot | None, np.ndarray] = (None, np.empty(0))
+        self._points: tuple[Snapshot | None, np.ndarray] = (None, np.empty(0))
+
+    @staticmethod
+    @functools.lru_cache(maxsize=4)
+    def shared(config: RigConfig, net: sumolib.net.Net) -> SensorRig:
+        """One rig per (config, net object) in this process."""
+        return SensorRig(config, TownGeometry.from_sumolib(net))
+
+    def image(self, snapshot: Snapshot) -> np.ndarray:
+        """The camera's (H, W, 3) uint8 RGB view of ``snapshot`` (read-only)."""
+        if self._image[0] is not snapshot:
+            image = self.camera.render(snapshot)
+            image.flags.writeable = False
+            self._image = (snapshot, image)
+        return self._image[1]
+
+    def scan(self, snapshot: Snapshot, rng: np.random.Generator | None = None) -> np.ndarray:
+        """The LiDAR's (N, 4) points of ``snapshot`` (read-only); rng feeds its noise, if any."""
+        if not self._noise_free:
+            return self.lidar.scan(snapshot, rng)
+        if self._points[0] is not snapshot:
+            points = self.lidar.scan(snapshot, rng)
+            points.flags.writeable = False
+            self._points = (snapshot, points)
+        return self._points[1]
 
     def observe(self, snapshot: Snapshot, rng: np.random.Generator | None = None,
                 target_world_xy_m: np.ndarray | None = None) -> SensorFrame:
         """Render every sensor. target_world_xy_m (world frame, the route's next target point) feeds the
         BEV target channel and is required when it is on (both presets); rng feeds LiDAR noise."""
-        points = self.lidar.scan(snapshot, rng)
+        points = self.scan(snapshot, rng)
         target = None if target_world_xy_m is None else self.world_to_lidar_xy(snapshot, target_world_xy_m)
-        return SensorFrame(self.camera.render(snapshot), points, lidar_to_bev(points, self.config.bev, target))
+        return SensorFrame(self.image(snapshot), points, lidar_to_bev(points, self.config.bev, target))
 
     def world_to_lidar_xy(self, snapshot: Snapshot, xy_world_m: np.ndarray) -> np.ndarray:
         """(N, 2) world points -> (N, 2) LiDAR-frame x forward, y left."""

@@ -8,10 +8,9 @@ from typing import Any
 
 from metdrive_sumo.model.checkpoint import CheckpointError
 from metdrive_sumo.model.config import ModelConfig
-from metdrive_sumo.sensors.rig import RigConfig
+from metdrive_sumo.sensors.rig import SENSOR_PRESETS, RigConfig
 
 INPUT_SPEC_KEY = "inputs"  # where the spec lives in a checkpoint's ``extra``
-SENSOR_PRESETS = ("lite", "paper")  # the names RigConfig.preset knows
 RECORDED_JPEG_QUALITY = 90  # data.recorder.Recorder's default: the camera images of the datasets
 
 

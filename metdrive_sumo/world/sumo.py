@@ -24,6 +24,8 @@ from metdrive_sumo.world.traffic import EGO_TYPE, Population, Traffic
 
 EGO_ID = "ego"
 LIGHT_LOOKBEHIND_M = 10.0
+DEFAULT_LANE_CHANGE_MODE = 0b011001010101  # SUMO's default
+NO_LANE_CHANGE_MODE = 0
 
 
 @dataclass(frozen=True)
@@ -93,6 +95,7 @@ class SumoWorld:
         self._steps_per_maintain = max(1, round(config.maintain_every_s / config.step_length_s))
         self._step_count = 0
         self._route_index = 0
+        self._lane_keeping: set[str] = set()  # vehicles beside the ego, kept from changing lanes
         self._running = False
         self.sumo_step_wall_s = 0.0  # wall time spent inside SUMO's own stepping
 
@@ -127,7 +130,7 @@ class SumoWorld:
             "--collision.action", "warn", "--collision.check-junctions", "true",
             "--time-to-teleport", str(self.config.time_to_teleport_s),
             "--ignore-route-errors", "true", "--no-step-log", "true", "--no-warnings", "true",
-            "--pedestrian.model", "striping", "--default.carfollowmodel", "Krauss",
+            "--pedestrian.model", "striping", "--pedestrian.striping.stripe-width", "1.0", "--default.carfollowmodel", "Krauss",
             "--lanechange.duration", "2",  # gradual lane changes, watched by the ego, not one-step jumps
         ]
 
@@ -181,7 +184,28 @@ class SumoWorld:
         if self._step_count % self._steps_per_maintain == 0:
             self.traffic.maintain()
         self._snapshot = self._read_snapshot()
+        self._keep_lanes_beside_ego(self._snapshot.actors)
         return self._snapshot
+
+    def _keep_lanes_beside_ego(self, actors: Actors) -> None:
+        """Vehicles beside the ego keep their lane: SUMO's lane changer does not always see a moved ego."""
+        ego = self.ego.state
+        forward = np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
+        relative = actors.xy_m - (ego.x_m, ego.y_m)
+        ahead_m = relative @ forward
+        lateral_m = np.abs(relative @ np.array([-forward[1], forward[0]]))
+        beside = ((actors.kind != ActorKind.PEDESTRIAN) & (lateral_m > 1.0) & (lateral_m < 5.0)
+                  & (np.abs(ahead_m) < (ego.length_m + actors.length_m) / 2 + 3.0)
+                  & (np.cos(actors.heading_rad - ego.heading_rad) > 0.5))
+        now_beside = {actors.ids[i] for i in np.flatnonzero(beside)}
+        for vid in now_beside - self._lane_keeping:
+            libsumo.vehicle.setLaneChangeMode(vid, NO_LANE_CHANGE_MODE)
+        for vid in self._lane_keeping - now_beside:
+            try:
+                libsumo.vehicle.setLaneChangeMode(vid, DEFAULT_LANE_CHANGE_MODE)
+            except libsumo.TraCIException:
+                pass  # it has left the simulation
+        self._lane_keeping = now_beside
 
     def _read_snapshot(self) -> Snapshot:
         ego = self.ego.state
