@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, NoReturn, Sequence
 from rich.console import Console
 from rich.table import Table
 
-from metdrive_sumo.agents.registry import AGENTS
+from metdrive_sumo.agents.registry import AGENTS, DEFAULT_AGENT
 from metdrive_sumo.model.config import VARIANTS
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
@@ -46,7 +46,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = commands.add_parser("run", help="drive one route and score it as the CARLA leaderboard")
     run.add_argument("--net", required=True, help="town name (see `nets list`) or a .net.xml / .xodr path")
-    run.add_argument("--agent", default="expert", choices=AGENTS, help="who drives")
+    run.add_argument("--agent", default=DEFAULT_AGENT, choices=AGENTS,
+                     help="who drives (default: METDrive with the shipped checkpoint)")
     run.add_argument("--checkpoint", type=Path, help="weights of a learned agent (default: the shipped one)")
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M",
@@ -62,7 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate = commands.add_parser("eval", help="many seeded random routes per net, in parallel workers")
     evaluate.add_argument("--nets", nargs="+", metavar="NET", help="random routes on these nets")
     evaluate.add_argument("--scenario", type=Path, help="a route suite in TOML (scenarios/)")
-    evaluate.add_argument("--agent", default="expert", choices=AGENTS)
+    evaluate.add_argument("--agent", default=DEFAULT_AGENT, choices=AGENTS)
     evaluate.add_argument("--checkpoint", type=Path, help="weights of a learned agent (default: the shipped one)")
     evaluate.add_argument("--routes", type=int, default=10, help="routes per net")
     evaluate.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M")

@@ -240,8 +240,8 @@ def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
 
 
 def test_cli_run_records_and_renders(tmp_path: Path) -> None:
-    done = cli("run", "--net", "town02", "--seed", "4", "--route-length", "150", "--traffic", "light", "--quiet",
-               "--record", "rec/ep.mcap", "--video", "ep.mp4", cwd=tmp_path)
+    done = cli("run", "--net", "town02", "--agent", "expert", "--seed", "4", "--route-length", "150", "--traffic",
+               "light", "--quiet", "--record", "rec/ep.mcap", "--video", "ep.mp4", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     episode = read_episode(tmp_path / "rec" / "ep.mcap")
     video = cv2.VideoCapture(str(tmp_path / "ep.mp4"))

@@ -41,7 +41,7 @@ def test_eval_runs_a_suite_into_one_results_file(tmp_path: Path) -> None:
     suite.write_text("traffic = 'light'\n[[route]]\nnet = 'town02'\nseed = 3\nlength_m = 200.0\n"
                      "[[route]]\nnet = 'town02'\nseed = 4\nlength_m = 200.0\n")
     done = subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", "eval", "--scenario", str(suite),
-                           "--workers", "2", "--out", "out"], cwd=tmp_path, capture_output=True, text=True,
+                           "--agent", "expert", "--workers", "2", "--out", "out"], cwd=tmp_path, capture_output=True, text=True,
                           timeout=300)
     assert done.returncode == 0, done.stderr
     results = json.loads((tmp_path / "out" / "mini" / "simulation_results.json").read_text())

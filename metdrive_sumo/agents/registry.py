@@ -9,6 +9,7 @@ from metdrive_sumo.agents.base import Agent
 CHECKPOINT_DIR = Path(__file__).resolve().parents[2] / "checkpoints"
 DEFAULT_CHECKPOINTS = {"metdrive": "metdrive-lite.pt", "transfuser": "transfuser-lite.pt"}  # learned agents
 AGENTS = ("expert", *DEFAULT_CHECKPOINTS)
+DEFAULT_AGENT = "metdrive"  # with its shipped checkpoint
 
 
 def default_checkpoint(name: str) -> Path:
