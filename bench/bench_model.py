@@ -20,6 +20,7 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from metdrive_sumo.model import build_model  # noqa: E402
+from metdrive_sumo.model.inference import FrozenDriver  # noqa: E402
 
 
 def synthetic_batch(model: torch.nn.Module, batch: int) -> dict[str, torch.Tensor]:
@@ -56,6 +57,9 @@ def measure(preset: str, threads: int, batch: int, train: bool) -> dict[str, flo
     model.eval()
     with torch.inference_mode():
         result = {"forward_s": best_seconds(lambda: model(inputs), calls, repeats)}
+    if batch == 1:
+        driver = FrozenDriver(model, inputs)
+        result["frozen_forward_s"] = best_seconds(lambda: driver(inputs), calls, repeats)
     if train:
         model.train()
         optimizer = torch.optim.AdamW(model.parameters(), lr=1e-4)
@@ -86,11 +90,13 @@ def main() -> None:
         return
 
     print(f"torch {torch.__version__}, METDrive (variant metdrive), synthetic inputs, best of repeats")
-    print("\nbatch-1 forward (eval, inference_mode)")
+    print("\nbatch-1 forward: eager (eval, inference_mode) and the agent's frozen TorchScript driver")
     for preset in ("lite", "paper"):
         for threads in (1, 2):
-            seconds = in_subprocess(preset, threads, 1, False)["forward_s"]
-            print(f"  {preset:5s} threads={threads}: {seconds * 1e3:8.1f} ms  = {1 / seconds:7.1f} forward/s")
+            result = in_subprocess(preset, threads, 1, False)
+            eager_s, frozen_s = result["forward_s"], result["frozen_forward_s"]
+            print(f"  {preset:5s} threads={threads}: eager {eager_s * 1e3:7.1f} ms = {1 / eager_s:6.1f}/s, "
+                  f"frozen {frozen_s * 1e3:7.1f} ms = {1 / frozen_s:6.1f}/s  (x{eager_s / frozen_s:.2f})")
     print(f"\nlite training (batch {args.train_batch}, L1 + TG, AdamW step)")
     for threads in (1, 2):
         result = in_subprocess("lite", threads, args.train_batch, True)

@@ -26,6 +26,7 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from metdrive_sumo.model import build_model, save_checkpoint  # noqa: E402
+from metdrive_sumo.model.inference import FrozenDriver  # noqa: E402
 
 
 def training_samples_per_s(threads: int, batch: int, repeats: int = 4) -> float:
@@ -74,6 +75,7 @@ class ActTimer:
 
     def __init__(self, agent, rig) -> None:
         self.agent, self.rig, self.name = agent, rig, agent.name
+        self.driver: FrozenDriver | None = None
         self.act_s: list[float] = []
         self.forward_s: list[float] = []
         self.rig_s: list[float] = []
@@ -88,10 +90,11 @@ class ActTimer:
         started_s = time.perf_counter()
         control = self.agent.act(snapshot)
         self.act_s.append(time.perf_counter() - started_s)
-        with torch.inference_mode():
-            started_s = time.perf_counter()
-            self.agent.model(self.agent.last_inputs)
-            self.forward_s.append(time.perf_counter() - started_s)
+        if self.driver is None:  # the agent's own kind of network: a frozen trace
+            self.driver = FrozenDriver(self.agent.model, self.agent.last_inputs)
+        started_s = time.perf_counter()
+        self.driver(self.agent.last_inputs)
+        self.forward_s.append(time.perf_counter() - started_s)
         target_xy_m, _ = next_target(self.route, snapshot.route_index)
         started_s = time.perf_counter()
         self.rig.observe(snapshot, None, target_world_xy_m=target_xy_m)

@@ -191,3 +191,20 @@ def test_bad_checkpoints_raise_checkpoint_error(tmp_path: Path) -> None:
             load_checkpoint(tmp_path / f"{name}.pt")
     with pytest.raises(ValueError, match="plain types"):
         save_checkpoint(tmp_path / "x.pt", model, model.config, {"path": Path("x")})
+
+
+@pytest.mark.parametrize("variant", ["metdrive", "transfuser"])
+def test_the_frozen_driver_predicts_what_the_network_does(variant: str) -> None:
+    from metdrive_sumo.model.inference import FrozenDriver
+
+    torch.manual_seed(0)
+    model = build_model("lite", variant).eval()
+    example = make_batch(model.config, 1)
+    driver = FrozenDriver(model, example)
+    for seed in (1, 2):  # inputs other than the traced ones
+        inputs = make_batch(model.config, 1, seed)
+        with torch.inference_mode():
+            expected = model(inputs)["waypoints"]
+        assert torch.allclose(driver(inputs), expected, atol=1e-5)
+    with pytest.raises(ValueError, match="traced"):
+        driver(make_batch(model.config, 2))

@@ -9,7 +9,8 @@ Every policy step, from the snapshot alone:
 3. the ego's :class:`EgoRecord` joins a rolling history, from which :mod:`metdrive_sumo.data.features`
    builds the temporal input exactly as for training (stride and control smoothing from the
    checkpoint's :class:`InputSpec`);
-4. the network predicts ego-frame waypoints, and :func:`waypoints_to_control` follows them, with
+4. the network (a frozen TorchScript trace of it, :mod:`metdrive_sumo.model.inference`, built on
+   the first step) predicts ego-frame waypoints, and :func:`waypoints_to_control` follows them, with
    TransFuser++'s LiDAR safety box guarding the creep rule.
 
 A non-finite prediction brakes fully (the controller's rule); the agent counts it in
@@ -32,6 +33,7 @@ from metdrive_sumo.control.pid import ControllerConfig, ControllerState, Control
 from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, history_features, next_target,
                                          smooth_controls, target_point_ego)
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint
+from metdrive_sumo.model.inference import FrozenDriver
 from metdrive_sumo.sensors.lidar import LidarConfig
 from metdrive_sumo.sensors.rig import SensorFrame, SensorRig
 from metdrive_sumo.training.spec import InputSpec
@@ -114,6 +116,7 @@ class MetDriveAgent:
         if threads is not None:
             torch.set_num_threads(threads)
         self.seed = seed
+        self._driver: FrozenDriver | None = None  # traced on the first step's inputs
         self._net: sumolib.net.Net | None = None
         self.non_finite_events = 0
         self.last_waypoints: np.ndarray | None = None
@@ -136,8 +139,9 @@ class MetDriveAgent:
         self._history.append(ego_record(snapshot, target_xy_m, command))
         frame = self._rig.observe(snapshot, self._rng, target_world_xy_m=target_xy_m)
         inputs = model_inputs(frame, list(self._history), self.config.history_len, self.spec, snapshot.ego.speed_mps)
-        with torch.inference_mode():
-            waypoints = self.model(inputs)["waypoints"][0].numpy()
+        if self._driver is None:
+            self._driver = FrozenDriver(self.model, inputs)
+        waypoints = self._driver(inputs)[0].numpy()
         occupied = way_ahead_occupied(frame.lidar_xyzi, self.rig_config.lidar, snapshot.ego)
         result = waypoints_to_control(waypoints, snapshot.ego.speed_mps, self._controller, occupied)
         if result.non_finite_waypoints:
