@@ -100,7 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline = commands.add_parser("pipeline", help="collect + train + install: an empty folder to a checkpoint")
     pipeline.add_argument("--out", type=Path, required=True, help="episodes in OUT/episodes, training in OUT/MODEL")
     pipeline.add_argument("--model", default="metdrive", choices=VARIANTS)
-    pipeline.add_argument("--routes", type=int, default=4, help="perturbed expert routes of 1 km per training town")
+    pipeline.add_argument("--nets", nargs="+", metavar="NET", help="collect on these nets (default: the training towns)")
+    pipeline.add_argument("--routes", type=int, default=4, help="perturbed expert routes per net")
+    pipeline.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M")
     pipeline.add_argument("--epochs", type=int, default=4)
     pipeline.add_argument("--seed", type=int, default=0)
     pipeline.add_argument("--workers", type=int, default=2, help="collect processes")
@@ -282,7 +284,8 @@ def _pipeline(args: argparse.Namespace) -> None:
     from metdrive_sumo.data.collect import TRAINING_TOWNS
 
     episodes, training = args.out / "episodes", args.out / args.model
-    _collect(argparse.Namespace(nets=list(TRAINING_TOWNS), routes=args.routes, route_length=1000.0, traffic="dense",
+    _collect(argparse.Namespace(nets=args.nets or list(TRAINING_TOWNS), routes=args.routes,
+                                route_length=args.route_length, traffic="dense",
                                 seed=args.seed, workers=args.workers, out=episodes, preset="lite", perturb=True))
     _train(argparse.Namespace(data=episodes, out=training, preset="lite", model=args.model, epochs=args.epochs,
                               batch_size=32, lr=1e-3, val_fraction=0.1, seed=args.seed, threads=args.threads,

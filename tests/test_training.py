@@ -186,3 +186,18 @@ def test_bad_training_input_is_a_clear_error(data, tmp_path) -> None:
         train(small, tmp_path, TrainSettings(preset="huge", val_fraction=0.5), threads=1, quiet=True)
     with pytest.raises(ValueError, match="no .mcap episodes"):
         train_folder(tmp_path, tmp_path / "out", quiet=True)
+
+
+def test_pipeline_goes_from_an_empty_folder_to_an_installed_checkpoint(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", "pipeline", "--out", "run", "--nets", "town02",
+                           "--routes", "2", "--route-length", "100", "--epochs", "1", "--threads", "1",
+                           "--install", "ck/tiny.pt"], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    assert sorted(p.name for p in (tmp_path / "run" / "episodes").glob("*.mcap")) == ["town02-000.mcap",
+                                                                                    "town02-001.mcap"]
+    assert (tmp_path / "run" / "metdrive" / "train_log.csv").is_file()
+    assert sorted(p.name for p in (tmp_path / "ck").iterdir()) == ["tiny.pt"]
+    assert MetDriveAgent(tmp_path / "ck" / "tiny.pt").config.variant == "metdrive"
