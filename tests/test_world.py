@@ -63,17 +63,23 @@ def test_ego_turns_left_for_positive_steer() -> None:
     assert state.heading_rad > 0.1 and state.y_m > 0
 
 
+def drive_then_stop(world: SumoWorld, context, route_index: int) -> Snapshot:
+    """The expert drives to ``route_index``, then the ego brakes to a standstill."""
+    expert = ExpertAgent()
+    expert.reset(context.net, context.route)
+    snapshot = world.snapshot
+    while snapshot.route_index < route_index:
+        snapshot = world.step(expert.act(snapshot))
+    while snapshot.ego.speed_mps > 0.0:
+        snapshot = world.step(Control(brake=1.0))
+    return snapshot
+
+
 def test_traffic_brakes_behind_a_stopped_ego() -> None:
     context = prepare(RouteJob(net="town02", seed=3, route_length_m=300.0))
     edge = context.route.edges[0]
     with SumoWorld(context.net_path, context.net, context.route, population_for(context.net, "empty"), 3) as world:
-        expert = ExpertAgent()
-        expert.reset(context.net, context.route)
-        snapshot = world.snapshot
-        while snapshot.route_index < 40:
-            snapshot = world.step(expert.act(snapshot))
-        while snapshot.ego.speed_mps > 0.0:
-            snapshot = world.step(Control(brake=1.0))
+        snapshot = drive_then_stop(world, context, route_index=40)
         assert snapshot.ego_lane_id.startswith(edge)
         libsumo.route.add("probe_route", list(context.route.edges))
         libsumo.vehicle.add("probe", "probe_route", typeID="car_red", departPos="0", departSpeed="max",
@@ -198,13 +204,7 @@ def test_a_vehicle_beside_the_ego_may_not_change_lanes_until_it_is_clear() -> No
     # town05 seed 0 starts on g33_g23 in lane 2, the only lane that turns into g23_g22
     context = prepare(RouteJob(net="town05", seed=0, route_length_m=300.0))
     with SumoWorld(context.net_path, context.net, context.route, population_for(context.net, "empty"), 0) as world:
-        expert = ExpertAgent()
-        expert.reset(context.net, context.route)
-        snapshot = world.snapshot
-        while snapshot.route_index < 30:
-            snapshot = world.step(expert.act(snapshot))
-        while snapshot.ego.speed_mps > 0.0:
-            snapshot = world.step(Control(brake=1.0))
+        snapshot = drive_then_stop(world, context, route_index=30)
         assert snapshot.ego_lane_id == "g33_g23_2"
         libsumo.route.add("probe_route", ["g33_g23", "g23_g22"])  # needs lane 2: it must change into the ego's
         libsumo.vehicle.add("probe", "probe_route", typeID="car_red", departLane="1", departSpeed="0",
