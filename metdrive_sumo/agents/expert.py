@@ -18,6 +18,7 @@ from metdrive_sumo.world.ego import EgoParams
 
 
 JUNCTION_ZONE_M = 25  # forecasts look further ahead this close to a junction
+TURN_CURVATURE_PER_M = 1 / 30  # route points curving tighter than a 30 m radius, and 8 m around them, are a turn
 
 
 @dataclass(frozen=True)
@@ -32,6 +33,7 @@ class ExpertConfig:
     yellow_max_decel_mps2: float = 3.5  # stop for yellow only if this suffices
     corridor_margin_vehicle_m: float = 0.5
     corridor_margin_pedestrian_m: float = 0.2
+    corridor_margin_pedestrian_turning_m: float = 0.7  # in a turn the box's corners sweep wider than the path
     forecast_junction_s: float = 4.0
     forecast_road_s: float = 1.0
     forecast_step_s: float = 0.25
@@ -60,6 +62,7 @@ class ExpertAgent:
         curvature = np.convolve(curvature, np.ones(5) / 5, mode="same")
         curve_speed = np.sqrt(self.config.max_lateral_accel_mps2 / np.maximum(curvature, 1e-4))
         self._speed_cap_mps = np.minimum(self._speed_cap_mps, curve_speed)
+        self._turning = np.convolve(curvature > TURN_CURVATURE_PER_M, np.ones(17), mode="same") > 0
         inside = np.array([lane.startswith(":") for lane in route.lane_ids])
         lane_change = np.array([a != b and not a.startswith(":") and not b.startswith(":")
                                 for a, b in zip(route.lane_ids, route.lane_ids[1:] + route.lane_ids[-1:])])
@@ -159,7 +162,9 @@ class ExpertAgent:
             return []
         path = self.route.points_xy_m[front_index:front_index + horizon_m]
         is_pedestrian = actors.kind == ActorKind.PEDESTRIAN
-        margin = np.where(is_pedestrian, c.corridor_margin_pedestrian_m, c.corridor_margin_vehicle_m)
+        turning = bool(self._turning[min(front_index, len(self._turning) - 1)])
+        pedestrian_margin_m = c.corridor_margin_pedestrian_turning_m if turning else c.corridor_margin_pedestrian_m
+        margin = np.where(is_pedestrian, pedestrian_margin_m, c.corridor_margin_vehicle_m)
         half_width_m = ego.width_m / 2 + actors.width_m / 2 + margin
 
         forward = np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
