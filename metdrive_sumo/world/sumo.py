@@ -201,12 +201,10 @@ class SumoWorld:
         now_beside = {actors.ids[i] for i in np.flatnonzero(beside)}
         for vid in now_beside - self._lane_keeping:
             libsumo.vehicle.setLaneChangeMode(vid, NO_LANE_CHANGE_MODE)
-        for vid in self._lane_keeping - now_beside:
-            try:
-                libsumo.vehicle.setLaneChangeMode(vid, DEFAULT_LANE_CHANGE_MODE)
-            except libsumo.TraCIException:
-                pass  # it has left the simulation
-        self._lane_keeping = now_beside
+        seen = set(actors.ids)  # SUMO sometimes loses the ego's lane for a step: the unseen stay held
+        for vid in (self._lane_keeping - now_beside) & seen:
+            libsumo.vehicle.setLaneChangeMode(vid, DEFAULT_LANE_CHANGE_MODE)
+        self._lane_keeping = now_beside | (self._lane_keeping - seen)
 
     def _read_snapshot(self) -> Snapshot:
         ego = self.ego.state
