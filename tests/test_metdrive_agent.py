@@ -124,6 +124,8 @@ def test_registry_names_the_learned_agents_and_their_shipped_checkpoints() -> No
     assert AGENTS == ("expert", "metdrive", "transfuser")
     assert default_checkpoint("metdrive").name == "metdrive-lite.pt"
     assert default_checkpoint("transfuser").parts[-2:] == ("checkpoints", "transfuser-lite.pt")
+    for name in ("metdrive", "transfuser"):  # both ship, and load as their variant
+        assert make_agent(name).config.variant == name
     with pytest.raises(ValueError, match="no checkpoint"):
         default_checkpoint("expert")
 
