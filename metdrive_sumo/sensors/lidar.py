@@ -70,6 +70,10 @@ class Lidar:
         self._azimuth_rad = np.arange(config.azimuths) * (2 * np.pi / config.azimuths)
         self._slope = np.tan(config.elevations_rad)  # dz per metre of horizontal distance, (C,)
         self._secant = np.sqrt(1 + self._slope**2)  # 3-D range per metre of horizontal distance
+        self._flat = self._slope == 0
+        with np.errstate(divide="ignore"):
+            self._inverse_slope = np.where(self._flat, 0.0, 1.0 / self._slope)
+        self._max_distance_m = config.range_m / self._secant  # horizontal reach of each channel
         # per ray (azimuth-major): horizontal unit direction and slope, and the ground's distance
         cos_az, sin_az = np.cos(self._azimuth_rad)[:, None], np.sin(self._azimuth_rad)[:, None]
         self._ray_xyz = np.stack(np.broadcast_arrays(cos_az, sin_az, self._slope[None, :]), axis=2).reshape(-1, 3)
@@ -157,13 +161,14 @@ class Lidar:
             ty1, ty2 = (-half[box, 1] - oy[box]) / uy, (half[box, 1] - oy[box]) / uy
             t_in = np.maximum(np.maximum(np.minimum(tx1, tx2), np.minimum(ty1, ty2)), 0.0)
             t_out = np.minimum(np.maximum(tx1, tx2), np.maximum(ty1, ty2))
-            # vertical slab per channel: the ray height slope * t must lie in [z_lo, z_hi]
-            za, zb = z_lo[box, None] / self._slope, z_hi[box, None] / self._slope
-        flat = self._slope == 0
-        straddles = (z_lo[box, None] <= 0) & (z_hi[box, None] >= 0)
-        tz_in = np.where(flat, np.where(straddles, 0.0, np.inf), np.minimum(za, zb))
-        tz_out = np.where(flat, np.inf, np.maximum(za, zb))
+        # vertical slab per channel: the ray height slope * t must lie in [z_lo, z_hi]
+        za, zb = z_lo[box, None] * self._inverse_slope, z_hi[box, None] * self._inverse_slope
+        tz_in, tz_out = np.minimum(za, zb), np.maximum(za, zb)
+        if self._flat.any():  # a level ray hits at any distance if the box spans the sensor height
+            straddles = (z_lo[box] <= 0) & (z_hi[box] >= 0)
+            tz_in[:, self._flat] = np.where(straddles, 0.0, np.inf)[:, None]
+            tz_out[:, self._flat] = np.inf
         t_hit = np.maximum(t_in[:, None], tz_in)
-        valid = (t_hit <= np.minimum(t_out[:, None], tz_out)) & (t_hit * self._secant <= cfg.range_m)
+        valid = (t_hit <= np.minimum(t_out[:, None], tz_out)) & (t_hit <= self._max_distance_m)
         pair, channel = np.nonzero(valid)
         return azimuth[pair] * cfg.channels + channel, t_hit[pair, channel], box_intensity[box[pair]]
