@@ -131,7 +131,9 @@ class SumoWorld:
             "--time-to-teleport", str(self.config.time_to_teleport_s),
             "--time-to-teleport.remove", "true",  # a jammed car leaves (and is replaced) instead of jumping ahead
             "--ignore-route-errors", "true", "--no-step-log", "true", "--no-warnings", "true",
-            "--pedestrian.model", "striping", "--pedestrian.striping.stripe-width", "1.0", "--default.carfollowmodel", "Krauss",
+            "--pedestrian.model", "striping",
+            "--pedestrian.striping.stripe-width", "1.0",  # 0.64 m stripes put walkers 1.6 m into lanes at corners
+            "--default.carfollowmodel", "Krauss",
             "--lanechange.duration", "2",  # gradual lane changes, watched by the ego, not one-step jumps
         ]
 
