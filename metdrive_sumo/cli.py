@@ -22,6 +22,7 @@ if TYPE_CHECKING:
     from metdrive_sumo.data.recorder import Recorder
 
 console = Console(soft_wrap=True)
+DAGGER_SEED_STRIDE = 1000  # pipeline DAgger round r collects its routes from seed + r * this
 
 
 class UsageError(ValueError):
@@ -83,6 +84,9 @@ def build_parser() -> argparse.ArgumentParser:
     collect.add_argument("--preset", choices=SENSOR_PRESETS, default="lite", help="sensor rig")
     collect.add_argument("--perturb", action="store_true",
                          help="inject seeded steering bursts (DART-style recovery data; bursts are flagged)")
+    collect.add_argument("--learner", type=Path, metavar="PT",
+                         help="DAgger: this checkpoint drives stretches and the expert takes over; "
+                              "the expert's recoveries are the labels")
 
     train = commands.add_parser("train", help="train METDrive (or a baseline/ablation) on recorded episodes")
     train.add_argument("--data", type=Path, required=True, help="folder of episodes from `collect`")
@@ -96,6 +100,7 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--seed", type=int, default=0)
     train.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
     train.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
+    train.add_argument("--init", type=Path, metavar="PT", help="start from these weights (fine-tune) instead of fresh")
 
     pipeline = commands.add_parser("pipeline", help="collect + train + install: an empty folder to a checkpoint")
     pipeline.add_argument("--out", type=Path, required=True, help="episodes in OUT/episodes, training in OUT/MODEL")
@@ -107,6 +112,9 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--seed", type=int, default=0)
     pipeline.add_argument("--workers", type=int, default=2, help="collect processes")
     pipeline.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
+    pipeline.add_argument("--dagger-rounds", type=int, default=1,
+                          help="rounds of learner-driven collection and fine-tuning after the first training")
+    pipeline.add_argument("--dagger-epochs", type=int, default=1, help="fine-tuning epochs per DAgger round")
     pipeline.add_argument("--install", type=Path, metavar="PT", help="copy the best checkpoint here")
 
     render = commands.add_parser("render", help="render a recorded episode to an mp4 video")
@@ -210,7 +218,7 @@ def _collect(args: argparse.Namespace) -> None:
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from metdrive_sumo.data.collect import CollectedEpisode, PerturbationConfig, collect
+    from metdrive_sumo.data.collect import CollectedEpisode, PerturbationConfig, TakeoverConfig, collect
     from metdrive_sumo.evaluation.runner import RouteJob
     from metdrive_sumo.evaluation.suite import random_route_jobs
     from metdrive_sumo.world.towns import resolve_net
@@ -219,9 +227,16 @@ def _collect(args: argparse.Namespace) -> None:
         raise UsageError(f"collect needs --routes >= 1, got {args.routes}")
     for net in args.nets:
         resolve_net(net)  # an unknown or broken net fails before any worker starts
+    takeover = None
+    if args.learner:
+        from metdrive_sumo.model.checkpoint import load_checkpoint
+
+        load_checkpoint(args.learner)  # a missing or corrupt checkpoint fails before any worker starts
+        takeover = TakeoverConfig(str(args.learner))
     jobs = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed)
+    driver = f"{'perturbed ' if args.perturb else ''}expert" + (f" taking turns with {args.learner}" if takeover else "")
     console.print(f"{len(jobs)} episodes, {args.preset} sensors, {args.traffic} traffic, "
-                  f"{'perturbed ' if args.perturb else ''}expert, {args.workers} workers -> {args.out}")
+                  f"{driver}, {args.workers} workers -> {args.out}")
     started_s, totals = time.perf_counter(), {"sim_s": 0.0, "frames": 0, "perturbed": 0}
     progress = Progress(TextColumn("[bold]collect"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("{task.fields[status]}"), TimeElapsedColumn(), console=console)
@@ -236,7 +251,8 @@ def _collect(args: argparse.Namespace) -> None:
 
     with progress:
         task = progress.add_task("collect", total=len(jobs), status="")
-        collect(jobs, args.out, args.preset, PerturbationConfig() if args.perturb else None, args.workers, on_episode)
+        collect(jobs, args.out, args.preset, PerturbationConfig() if args.perturb else None, args.workers, on_episode,
+                takeover)
     wall_s = time.perf_counter() - started_s
     console.print(f"{len(jobs)} episodes, {totals['frames']} frames ({totals['perturbed']} perturbed), "
                   f"{totals['sim_s']:.0f} s simulated in {wall_s:.0f} s wall "
@@ -270,7 +286,8 @@ def _train(args: argparse.Namespace) -> None:
     from metdrive_sumo.training.train import TrainSettings, train_folder
 
     settings = TrainSettings(preset=args.preset, variant=args.model, epochs=args.epochs, batch_size=args.batch_size,
-                             lr=args.lr, val_fraction=args.val_fraction, seed=args.seed)
+                             lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
+                             init_from=str(args.init) if args.init else "")
     result = train_folder(args.data, args.out, settings, resume=args.resume, threads=args.threads)
     last = result.history[-1] if result.history else {}
     console.print(f"best checkpoint: {result.best_path}  (last epoch: "
@@ -278,22 +295,37 @@ def _train(args: argparse.Namespace) -> None:
 
 
 def _pipeline(args: argparse.Namespace) -> None:
-    """The lite recipe end to end: `collect` on the training towns, `train`, then install the best checkpoint."""
+    """The lite recipe end to end: `collect` perturbed expert episodes on the training towns, `train`, then
+    DAgger rounds (`collect --learner` with the best checkpoint so far, fine-tune on every episode with
+    `train --init`), then install the last best checkpoint."""
     import shutil
 
     from metdrive_sumo.data.collect import TRAINING_TOWNS
 
+    if args.dagger_rounds < 0 or args.dagger_epochs < 1:
+        raise UsageError("pipeline needs --dagger-rounds >= 0 and --dagger-epochs >= 1")
     episodes, training = args.out / "episodes", args.out / args.model
-    _collect(argparse.Namespace(nets=args.nets or list(TRAINING_TOWNS), routes=args.routes,
-                                route_length=args.route_length, traffic="dense",
-                                seed=args.seed, workers=args.workers, out=episodes, preset="lite", perturb=True))
-    _train(argparse.Namespace(data=episodes, out=training, preset="lite", model=args.model, epochs=args.epochs,
-                              batch_size=32, lr=1e-3, val_fraction=0.1, seed=args.seed, threads=args.threads,
-                              resume=False))
+
+    def collect_into_episodes(seed: int, learner: Path | None) -> None:
+        _collect(argparse.Namespace(nets=args.nets or list(TRAINING_TOWNS), routes=args.routes,
+                                    route_length=args.route_length, traffic="dense", seed=seed, workers=args.workers,
+                                    out=episodes, preset="lite", perturb=learner is None, learner=learner))
+
+    def train_on_episodes(out: Path, epochs: int, lr: float, init: Path | None) -> Path:
+        _train(argparse.Namespace(data=episodes, out=out, preset="lite", model=args.model, epochs=epochs,
+                                  batch_size=32, lr=lr, val_fraction=0.1, seed=args.seed, threads=args.threads,
+                                  resume=False, init=init))
+        return out / "best.pt"
+
+    collect_into_episodes(args.seed, None)
+    best = train_on_episodes(training, args.epochs, 1e-3, None)
+    for round_number in range(1, args.dagger_rounds + 1):
+        collect_into_episodes(args.seed + DAGGER_SEED_STRIDE * round_number, best)
+        best = train_on_episodes(args.out / f"{args.model}-dagger{round_number}", args.dagger_epochs, 5e-4, best)
     if args.install:
         args.install.parent.mkdir(parents=True, exist_ok=True)
         part = args.install.with_name(f".{args.install.name}.part")
-        shutil.copyfile(training / "best.pt", part)
+        shutil.copyfile(best, part)
         part.replace(args.install)
         console.print(f"installed: {args.install}")
 

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from metdrive_sumo.agents.expert import ExpertAgent
-from metdrive_sumo.data.collect import PerturbationConfig, PerturbedAgent
+from metdrive_sumo.data.collect import PerturbationConfig, PerturbedAgent, TakeoverAgent, TakeoverConfig
 from metdrive_sumo.data.dataset import DatasetError, EpisodeDataset, build_cache
 from metdrive_sumo.data.episode import RecordingError, decode_jpeg_rgb, read_episode
 from metdrive_sumo.data.features import next_target, smooth_controls
@@ -232,6 +232,39 @@ def test_perturbed_agent_is_seeded_and_flags_bursts_and_their_settling() -> None
     edges = np.diff(np.concatenate([[0], np.array(flags, int), [0]]))
     runs = np.flatnonzero(edges == -1) - np.flatnonzero(edges == 1)
     assert len(runs) > 10 and np.all(runs % (5 + 3) == 0)  # bursts of 0.5 s, each settling 0.3 s, at 10 Hz
+
+
+def test_takeover_agent_alternates_seeded_stretches_and_flags_the_learners() -> None:
+    class Constant:
+        def __init__(self, name: str, steer: float) -> None:
+            self.name, self.steer, self.calls = name, steer, 0
+
+        def reset(self, net, route) -> None: ...
+
+        def act(self, snapshot: Snapshot) -> Control:
+            self.calls += 1
+            return Control(steer=self.steer, throttle=0.5)
+
+    snapshot = Snapshot(0.0, EgoState(0.0, 0.0, 0.0, 8.0), Actors.empty(), {})
+    config = TakeoverConfig("learner.pt", learner_s=(1.0, 2.0), expert_s=(3.0, 3.0))
+
+    def drive(seed: int) -> tuple[list[float], list[bool], Constant]:
+        expert, learner = Constant("expert", 0.0), Constant("learner", 0.5)
+        agent = TakeoverAgent(expert, learner, seed, config)
+        agent.reset(None, None)
+        steps = [(agent.act(snapshot).steer, agent.perturbed) for _ in range(2000)]
+        assert expert.calls == learner.calls == 2000  # both keep their state current
+        return [s for s, _ in steps], [p for _, p in steps], agent
+
+    steers, flags, agent = drive(3)
+    assert (steers, flags) == drive(3)[:2] and flags != drive(4)[1]
+    assert agent.name == "expert+learner" and agent.checkpoint == "learner.pt"
+    assert [s == 0.5 for s in steers] == flags  # flagged exactly while the learner drives
+    edges = np.diff(np.concatenate([[0], np.array(flags, int), [0]]))
+    learner_runs = (np.flatnonzero(edges == -1) - np.flatnonzero(edges == 1))[1:-1]
+    expert_runs = (np.flatnonzero(edges == 1)[1:] - np.flatnonzero(edges == -1)[:-1])
+    assert len(learner_runs) > 40 and learner_runs.min() >= 10 and learner_runs.max() <= 20
+    assert set(expert_runs.tolist()) == {30}
 
 
 def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:

@@ -12,6 +12,7 @@ from torch.utils.data import Subset
 
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.agents.metdrive import MetDriveAgent
+from metdrive_sumo.data.episode import read_episode
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, model_config, save_checkpoint
@@ -175,6 +176,21 @@ def test_resume_continues_exactly_as_an_uninterrupted_run(data, tmp_path) -> Non
         train(small, tmp_path / "nothing", settings, resume=True, threads=1, quiet=True)
 
 
+def test_fine_tuning_starts_from_the_given_weights(data, tmp_path) -> None:
+    small = tiny(data, per_episode=4)
+    settings = TrainSettings(epochs=3, batch_size=4, lr=2e-3, val_fraction=0.5, seed=0)
+    first = train(small, tmp_path / "first", settings, threads=1, quiet=True)
+    tuned = train(small, tmp_path / "tuned", TrainSettings(epochs=1, batch_size=4, lr=1e-9, val_fraction=0.5,
+                                                           seed=0, init_from=str(first.last_path)),
+                  threads=1, quiet=True)
+    start, tuned_model = load_checkpoint(first.last_path)[0].state_dict(), load_checkpoint(tuned.last_path)[0]
+    assert all(torch.allclose(start[name], value, atol=1e-6) for name, value in tuned_model.named_parameters())
+    assert load_checkpoint(tuned.last_path)[2]["settings"]["init_from"] == str(first.last_path)
+    with pytest.raises(CheckpointError, match="model config differs"):
+        train(small, tmp_path / "other", TrainSettings(epochs=1, batch_size=4, val_fraction=0.5, variant="transfuser",
+                                                       init_from=str(first.last_path)), threads=1, quiet=True)
+
+
 def test_bad_training_input_is_a_clear_error(data, tmp_path) -> None:
     small = tiny(data, per_episode=4)
     with pytest.raises(ValueError, match="do not fill one batch"):
@@ -196,8 +212,10 @@ def test_pipeline_goes_from_an_empty_folder_to_an_installed_checkpoint(tmp_path:
                            "--routes", "2", "--route-length", "100", "--epochs", "1", "--threads", "1",
                            "--install", "ck/tiny.pt"], cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
-    assert sorted(p.name for p in (tmp_path / "run" / "episodes").glob("*.mcap")) == ["town02-000.mcap",
-                                                                                    "town02-001.mcap"]
+    assert sorted(p.name for p in (tmp_path / "run" / "episodes").glob("*.mcap")) == [
+        "dagger-s1000-town02-000.mcap", "dagger-s1000-town02-001.mcap", "town02-000.mcap", "town02-001.mcap"]
+    assert read_episode(tmp_path / "run" / "episodes" / "dagger-s1000-town02-000.mcap").perturbed.any()
     assert (tmp_path / "run" / "metdrive" / "train_log.csv").is_file()
+    assert (tmp_path / "run" / "metdrive-dagger1" / "train_log.csv").is_file()
     assert sorted(p.name for p in (tmp_path / "ck").iterdir()) == ["tiny.pt"]
     assert MetDriveAgent(tmp_path / "ck" / "tiny.pt").config.variant == "metdrive"

@@ -4,7 +4,9 @@ Each route runs in its own process (libsumo allows one simulation per process) a
 MCAP. With perturbation on, a wrapper injects short seeded bursts of steering offset and noise
 into the executed control (DART-style): the expert's recovery afterwards becomes training data,
 while the frames in and right after a burst are flagged ``perturbed`` so the dataset never uses
-them as labels. Recordings keep the raw control signals; averaging the noisy ones, as the paper
+them as labels. With a learner checkpoint (DAgger-style), the learned agent drives seeded stretches
+and the expert takes over between them: the learner's frames are flagged ``perturbed`` and the
+expert's recoveries from the states the learner leads into become the labels. Recordings keep the raw control signals; averaging the noisy ones, as the paper
 did, happens when samples are built (``EpisodeDataset(control_smoothing_rows=...)``, which uses
 ``features.smooth_controls``, causal so the closed loop can do the same).
 """
@@ -92,6 +94,64 @@ class PerturbedAgent:
 
 
 @dataclass(frozen=True)
+class TakeoverConfig:
+    """DAgger-style collection: the learner drives stretches of ``learner_s``, the expert ``expert_s``."""
+
+    checkpoint: str  # the learned agent's weights
+    learner_s: tuple[float, float] = (2.0, 6.0)
+    expert_s: tuple[float, float] = (3.0, 5.0)
+
+    def __post_init__(self) -> None:
+        if not (0 < self.learner_s[0] <= self.learner_s[1] and 0 < self.expert_s[0] <= self.expert_s[1]):
+            raise ValueError("takeover learner_s and expert_s must be ordered positive (low, high) ranges")
+
+
+class TakeoverAgent:
+    """The expert and a learner take turns in seeded stretches; ``perturbed`` while the learner drives
+    (or the expert's own control is perturbed).
+
+    Both act on every snapshot so each keeps its own state current: the expert its PIDs, the learner
+    its history (built from the controls actually applied). Frames whose label window holds a learner
+    control are left out of the dataset, so every label is the expert's own driving.
+    """
+
+    def __init__(self, expert: Agent, learner: Agent, seed: int, config: TakeoverConfig, policy_hz: float = 10.0) -> None:
+        self.expert, self.learner = expert, learner
+        self.name = f"{expert.name}+{learner.name}"
+        self.checkpoint = config.checkpoint
+        self.config, self.seed, self.policy_hz = config, seed, policy_hz
+        self.learner_drives = False
+
+    @property
+    def perturbed(self) -> bool:
+        return self.learner_drives or bool(getattr(self.expert, "perturbed", False))
+
+    @property
+    def last_waypoints(self) -> np.ndarray | None:
+        return getattr(self.learner, "last_waypoints", None)
+
+    def reset(self, net: sumolib.net.Net, route: Route) -> None:
+        self.expert.reset(net, route)
+        self.learner.reset(net, route)
+        self._rng = np.random.default_rng(self.seed)
+        self.learner_drives = bool(self._rng.random() < 0.5)
+        self._steps_left = self._stretch_steps()
+
+    def _stretch_steps(self) -> int:
+        low_s, high_s = self.config.learner_s if self.learner_drives else self.config.expert_s
+        return max(1, round(self._rng.uniform(low_s, high_s) * self.policy_hz))
+
+    def act(self, snapshot: Snapshot) -> Control:
+        if self._steps_left == 0:
+            self.learner_drives = not self.learner_drives
+            self._steps_left = self._stretch_steps()
+        self._steps_left -= 1
+        expert_control = self.expert.act(snapshot)
+        learner_control = self.learner.act(snapshot)
+        return learner_control if self.learner_drives else expert_control
+
+
+@dataclass(frozen=True)
 class CollectedEpisode:
     path: Path
     frames: int
@@ -100,19 +160,27 @@ class CollectedEpisode:
     status: str
 
 
-def episode_path(out_dir: Path, job: RouteJob) -> Path:
-    return out_dir / f"{net_label(job.net)}-{job.index:03d}.mcap"
+def episode_path(out_dir: Path, job: RouteJob, takeover: TakeoverConfig | None = None) -> Path:
+    """``NET-III.mcap``; takeover episodes are ``dagger-sSEED-NET-III.mcap`` so they sit beside expert ones."""
+    prefix = f"dagger-s{job.seed - job.index}-" if takeover else ""
+    return out_dir / f"{prefix}{net_label(job.net)}-{job.index:03d}.mcap"
 
 
-def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite",
-                    perturbation: PerturbationConfig | None = None) -> CollectedEpisode:
-    """Drive one job with the expert (perturbed if a config is given) and record it (in this process)."""
+def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite", perturbation: PerturbationConfig | None = None,
+                    takeover: TakeoverConfig | None = None) -> CollectedEpisode:
+    """Drive one job with the expert (perturbed, or taking turns with a learner, if configured) and record it
+    (in this process)."""
     from metdrive_sumo.agents.expert import ExpertAgent
+    from metdrive_sumo.agents.metdrive import MetDriveAgent
     from metdrive_sumo.data.recorder import Recorder
 
-    expert = ExpertAgent()
-    agent = expert if perturbation is None else PerturbedAgent(expert, job.seed, perturbation, job.policy_hz)
-    path = episode_path(out_dir, job)
+    agent: Agent = ExpertAgent()
+    if perturbation is not None:
+        agent = PerturbedAgent(agent, job.seed, perturbation, job.policy_hz)
+    if takeover is not None:
+        learner = MetDriveAgent(takeover.checkpoint, threads=1, seed=job.seed)
+        agent = TakeoverAgent(agent, learner, job.seed, takeover, job.policy_hz)
+    path = episode_path(out_dir, job, takeover)
     with Recorder(path, agent, RigConfig.preset(preset)) as recorder:
         record = run_route(job, agent, [recorder])
     return CollectedEpisode(path, recorder.frames, recorder.perturbed_frames, record.duration_game_s, record.status)
@@ -120,7 +188,7 @@ def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite",
 
 def collect(jobs: list[RouteJob], out_dir: Path, preset: str = "lite", perturbation: PerturbationConfig | None = None,
             workers: int = 2, on_episode: Callable[[RouteJob, CollectedEpisode], None] = lambda job, ep: None,
-            ) -> list[CollectedEpisode]:
+            takeover: TakeoverConfig | None = None) -> list[CollectedEpisode]:
     """Record every job into out_dir, `workers` processes at a time; episodes in job order."""
     RigConfig.preset(preset)  # a bad preset fails here, before any process starts
     if workers < 1:
@@ -130,7 +198,7 @@ def collect(jobs: list[RouteJob], out_dir: Path, preset: str = "lite", perturbat
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=workers, mp_context=context, max_tasks_per_child=1) as pool:
         pending: dict[Future[CollectedEpisode], int] = {
-            pool.submit(collect_episode, job, out_dir, preset, perturbation): i for i, job in enumerate(jobs)}
+            pool.submit(collect_episode, job, out_dir, preset, perturbation, takeover): i for i, job in enumerate(jobs)}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for future in done:

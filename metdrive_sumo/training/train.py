@@ -59,6 +59,7 @@ class TrainSettings:
     val_fraction: float = 0.1  # share of the episodes held out
     seed: int = 0
     model_overrides: dict[str, Any] = field(default_factory=dict)  # ModelConfig fields
+    init_from: str = ""  # a checkpoint whose weights start the run (fine-tuning); "" starts fresh
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 2:
@@ -173,6 +174,11 @@ def _fresh_run(config: ModelConfig, settings: TrainSettings, steps_per_epoch: in
     """The seeded initial model, its AdamW optimizer and the per-step learning-rate schedule."""
     torch.manual_seed(settings.seed)
     model = METDrive(config)
+    if settings.init_from:
+        start, start_config, _ = load_checkpoint(settings.init_from)
+        if start_config != config:
+            raise CheckpointError(f"cannot start from {settings.init_from}: its model config differs from these settings")
+        model.load_state_dict(start.state_dict())
     optimizer = torch.optim.AdamW(model.parameters(), lr=settings.lr, weight_decay=settings.weight_decay)
     total_steps = settings.epochs * steps_per_epoch
     schedule = functools.partial(lr_factor, total_steps=total_steps, final_fraction=settings.final_lr_fraction,
