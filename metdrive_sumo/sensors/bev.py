@@ -44,9 +44,7 @@ class BevConfig:
     def pixel(self, xy_m: np.ndarray) -> np.ndarray:
         """(N, 2) sensor-frame points (x forward, y left) -> (N, 2) int (row, col), possibly outside."""
         xy_m = np.asarray(xy_m, dtype=np.float64).reshape(-1, 2)
-        row = np.floor((self.forward_m - xy_m[:, 0]) * self.pixels_per_m)
-        col = np.floor((self.half_width_m - xy_m[:, 1]) * self.pixels_per_m)
-        return np.column_stack([row, col]).astype(np.int64)
+        return np.floor((np.array([self.forward_m, self.half_width_m]) - xy_m) * self.pixels_per_m).astype(np.int64)
 
 
 def lidar_to_bev(points: np.ndarray, config: BevConfig, target_xy_m: np.ndarray | None = None) -> np.ndarray:
@@ -57,15 +55,17 @@ def lidar_to_bev(points: np.ndarray, config: BevConfig, target_xy_m: np.ndarray 
     if config.target_channel and target_xy_m is None:
         raise ValueError("bev target_channel is on but no target_xy_m was given")
     channels, rows, cols = config.shape
-    row = ((config.forward_m - points[:, 0]) * config.pixels_per_m).astype(np.int32)  # truncation: floor for >= 0
-    col = ((config.half_width_m - points[:, 1]) * config.pixels_per_m).astype(np.int32)
-    inside = (row < rows) & (col < cols) & (points[:, 0] <= config.forward_m) & (points[:, 1] <= config.half_width_m)
-    flat = (row * cols + col + (points[:, 2] > config.split_z_m) * np.int32(rows * cols))[inside]
-    counts = np.bincount(flat, minlength=2 * rows * cols).astype(np.float32)
-    np.minimum(counts, config.max_count, out=counts)
-    counts *= 1.0 / config.max_count
+    from_top_m = config.forward_m - points[:, 0]  # below the grid's top (far) edge; negative: beyond it
+    from_left_m = config.half_width_m - points[:, 1]  # right of the grid's left edge
+    row = (from_top_m * config.pixels_per_m).astype(np.int32)  # truncation: floor for >= 0
+    col = (from_left_m * config.pixels_per_m).astype(np.int32)
+    inside = (row < rows) & (col < cols) & (np.minimum(from_top_m, from_left_m) >= 0)
+    flat = row * cols + col + (points[:, 2] > config.split_z_m).astype(np.int32) * np.int32(rows * cols)
     bev = np.zeros((channels, rows, cols), np.float32)
-    bev[:2] = counts.reshape(2, rows, cols)
+    counts = bev[:2]
+    np.add.at(counts.reshape(-1), flat[inside], np.float32(1))  # a float32 one: the fast path
+    counts[counts > config.max_count] = config.max_count
+    counts *= 1.0 / config.max_count
     if config.target_channel:
         target = np.clip(np.asarray(target_xy_m, dtype=np.float64).reshape(1, 2), -1e4, 1e4)  # far: off the grid
         row, col = config.pixel(target)[0]

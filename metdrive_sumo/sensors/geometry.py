@@ -8,6 +8,7 @@ culls by distance with one vectorised test); traffic-light heads are :class:`Lig
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -65,12 +66,16 @@ class GridIndex:
         cell_start = np.concatenate([[0], np.cumsum(np.bincount(flat, minlength=rows * cols))])
         return GridIndex(origin, cell_m, rows, cols, cell_start, order, float(radius_m.max()))
 
-    def query(self, xy_m: np.ndarray, range_m: float) -> np.ndarray:
-        """Indices of every element whose circle may come within range_m of xy_m (a superset)."""
-        lo = np.floor((xy_m - range_m - self.reach_m - self.origin_xy_m) / self.cell_m).astype(np.int64)
-        hi = np.floor((xy_m + range_m + self.reach_m - self.origin_xy_m) / self.cell_m).astype(np.int64)
-        c0, r0 = max(int(lo[0]), 0), max(int(lo[1]), 0)
-        c1, r1 = min(int(hi[0]), self.cols - 1), min(int(hi[1]), self.rows - 1)
+    def window(self, xy_m: np.ndarray, range_m: float) -> tuple[int, int, int, int]:
+        """(first column, first row, last column, last row) of the cells that may hold an element whose
+        circle comes within range_m of xy_m; empty when first > last."""
+        c0, r0, c1, r1 = (math.floor((v + side * range_m + side * self.reach_m - v0) / self.cell_m)
+                          for side in (-1, 1) for v, v0 in zip(xy_m.tolist(), self.origin_xy_m.tolist()))
+        return max(c0, 0), max(r0, 0), min(c1, self.cols - 1), min(r1, self.rows - 1)
+
+    def cells(self, window: tuple[int, int, int, int]) -> np.ndarray:
+        """Indices of the elements whose centres lie in the cells of a window."""
+        c0, r0, c1, r1 = window
         if c0 > c1 or r0 > r1:
             return np.zeros(0, np.int64)
         starts = self.cell_start[np.arange(r0, r1 + 1) * self.cols + c0].tolist()

@@ -21,6 +21,11 @@ GROUND_INTENSITY = 0.2  # return intensity by what is hit (no reflectance model)
 VEHICLE_INTENSITY = 0.6
 PEDESTRIAN_INTENSITY = 0.4  # pedestrians and bicycles
 STRUCTURE_INTENSITY = 0.8
+_VEHICLE = int(ActorKind.VEHICLE)  # a plain int compares faster with an int8 array than the enum
+# columns of a box row (see _box_rows) after x, y
+_COS, _SIN, _HALF_LENGTH, _HALF_WIDTH, _REACH, _Z_LO, _Z_HI, _INTENSITY = range(2, 10)
+_CORNER_X = np.array([1, -1, -1, 1])  # footprint corners in units of the half length and half width
+_CORNER_Y = np.array([1, 1, -1, -1])
 
 
 @dataclass(frozen=True)
@@ -66,8 +71,11 @@ class Lidar:
     def __init__(self, config: LidarConfig, geometry: TownGeometry) -> None:
         self.config = config
         structures, housings = geometry.light_boxes()
-        self._static = Boxes.concat([structures, housings])
-        self._azimuth_rad = np.arange(config.azimuths) * (2 * np.pi / config.azimuths)
+        static = Boxes.concat([structures, housings])
+        self._static_boxes = _box_rows(static.xy_m, static.heading_rad, static.size_m, static.z0_m - config.mount_z_m,
+                                       np.full(len(static), STRUCTURE_INTENSITY))
+        self._azimuth_step_rad = 2 * np.pi / config.azimuths
+        self._azimuth_rad = np.arange(config.azimuths) * self._azimuth_step_rad
         self._slope = np.tan(config.elevations_rad)  # dz per metre of horizontal distance, (C,)
         self._secant = np.sqrt(1 + self._slope**2)  # 3-D range per metre of horizontal distance
         self._flat = self._slope == 0
@@ -82,6 +90,7 @@ class Lidar:
         ground = np.tile(np.where(ground * self._secant <= config.range_m, ground, np.inf), config.azimuths)
         self._ground_distance_m = ground  # (A * C,)
         self._ground_ray = np.flatnonzero(np.isfinite(ground))
+        self._ground_ray_distance_m = ground[self._ground_ray]
         self._ground_points = np.column_stack([self._ray_xyz[self._ground_ray] * ground[self._ground_ray, None],
                                                np.full(len(self._ground_ray), GROUND_INTENSITY)]).astype(np.float32)
 
@@ -97,12 +106,18 @@ class Lidar:
         # the nearest box hit of each ray, kept where it is nearer than the ground
         distance = self._ground_distance_m.copy()  # (A * C,) horizontal metres to the first hit
         np.minimum.at(distance, ray, box_distance)
-        nearest = box_distance == distance[ray]
-        ray, box_distance, box_intensity = ray[nearest], box_distance[nearest], box_intensity[nearest]
-        ray, first = np.unique(ray, return_index=True)
-        box_points = np.column_stack([self._ray_xyz[ray] * box_distance[first, None], box_intensity[first]])
-        ground_kept = distance[self._ground_ray] == self._ground_distance_m[self._ground_ray]
-        points = np.concatenate([self._ground_points[ground_kept], box_points.astype(np.float32)])
+        nearest = np.flatnonzero(box_distance == distance[ray])
+        # the first of the nearest hits of each ray (boxes in input order), rays ascending
+        first_hit = np.full(len(distance), len(nearest))
+        np.minimum.at(first_hit, ray[nearest], np.arange(len(nearest)))
+        box_ray = np.flatnonzero(first_hit < len(nearest))
+        first = nearest[first_hit[box_ray]]
+        ground_kept = distance.take(self._ground_ray) == self._ground_ray_distance_m
+        n_ground = int(np.count_nonzero(ground_kept))
+        points = np.empty((n_ground + len(box_ray), 4), np.float32)
+        points[:n_ground] = self._ground_points.compress(ground_kept, axis=0)
+        points[n_ground:, :3] = self._ray_xyz.take(box_ray, axis=0) * box_distance[first, None]
+        points[n_ground:, 3] = box_intensity[first]
         if cfg.range_noise_std_m > 0:
             distance_3d = np.linalg.norm(points[:, :3], axis=1)
             noisy = np.maximum(distance_3d + rng.normal(0.0, cfg.range_noise_std_m, len(points)), 0.0)
@@ -116,59 +131,66 @@ class Lidar:
                     heading_rad: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(ray index, horizontal hit distance, intensity) of every ray-box hit within range."""
         cfg = self.config
-        actors, static = snapshot.actors, self._static
-        xy = np.concatenate([actors.xy_m.reshape(-1, 2), static.xy_m])
-        actor_footprint = np.column_stack([actors.length_m, actors.width_m]).reshape(-1, 2)
-        half = np.concatenate([actor_footprint, static.size_m[:, :2]]) / 2
-        heading = np.concatenate([actors.heading_rad, static.heading_rad])
-        z_lo = np.concatenate([np.zeros(len(actors)), static.z0_m]) - cfg.mount_z_m
-        z_hi = z_lo + np.concatenate([actors.height_m, static.size_m[:, 2]])
-        rel = xy - origin
-        c, s = np.cos(heading), np.sin(heading)
+        actors = snapshot.actors
+        intensity = np.where(np.asarray(actors.kind) == _VEHICLE, VEHICLE_INTENSITY, PEDESTRIAN_INTENSITY)
+        size = np.column_stack([actors.length_m, actors.width_m, actors.height_m]).reshape(-1, 3)
+        actor_rows = _box_rows(actors.xy_m.reshape(-1, 2), actors.heading_rad, size,
+                               np.full(len(actors), -cfg.mount_z_m), intensity)
+        boxes = np.concatenate([actor_rows, self._static_boxes])
+        rel = boxes[:, :2] - origin
+        c, s = boxes[:, _COS], boxes[:, _SIN]
         ox, oy = -(rel[:, 0] * c + rel[:, 1] * s), rel[:, 0] * s - rel[:, 1] * c  # sensor in each box frame
-        outside = (np.abs(ox) > half[:, 0]) | (np.abs(oy) > half[:, 1])
-        in_range = np.hypot(rel[:, 0], rel[:, 1]) - np.hypot(half[:, 0], half[:, 1]) < cfg.range_m
+        outside = (np.abs(ox) > boxes[:, _HALF_LENGTH]) | (np.abs(oy) > boxes[:, _HALF_WIDTH])
+        in_range = np.hypot(rel[:, 0], rel[:, 1]) - boxes[:, _REACH] < cfg.range_m
         near = np.flatnonzero(outside & in_range)
-        empty = np.zeros(0, np.int64), np.zeros(0), np.zeros(0)
         if len(near) == 0:
-            return empty
-        rel, half, c, s, ox, oy = rel[near], half[near], c[near, None], s[near, None], ox[near], oy[near]
-        z_lo, z_hi = z_lo[near], z_hi[near]
-        is_actor = near < len(actors)
-        kind = np.asarray(actors.kind)[near[is_actor]]
-        box_intensity = np.full(len(near), STRUCTURE_INTENSITY)
-        box_intensity[is_actor] = np.where(kind == ActorKind.VEHICLE, VEHICLE_INTENSITY, PEDESTRIAN_INTENSITY)
+            return np.zeros(0, np.int64), np.zeros(0), np.zeros(0)
+        boxes, rel, ox, oy = boxes.take(near, axis=0), rel.take(near, axis=0), ox.take(near), oy.take(near)
+        c, s, half = boxes[:, _COS, None], boxes[:, _SIN, None], boxes[:, _HALF_LENGTH : _HALF_WIDTH + 1]
         # azimuth span of each box, relative to the sensor heading, from its footprint corners
-        sx, sy = np.array([1, -1, -1, 1]) * half[:, :1], np.array([1, 1, -1, -1]) * half[:, 1:]
+        sx, sy = _CORNER_X * half[:, :1], _CORNER_Y * half[:, 1:]
         corner_angle = np.arctan2(rel[:, 1:] + s * sx + c * sy, rel[:, :1] + c * sx - s * sy)
         centre_angle = np.arctan2(rel[:, 1], rel[:, 0])[:, None]
         delta = (corner_angle - centre_angle + np.pi) % (2 * np.pi) - np.pi
-        step = 2 * np.pi / cfg.azimuths
+        step = self._azimuth_step_rad
         relative = centre_angle[:, 0] - heading_rad
         first = np.ceil((relative + delta.min(axis=1)) / step).astype(np.int64)
         count = np.maximum(np.floor((relative + delta.max(axis=1)) / step).astype(np.int64) - first + 1, 0)
-        box = np.repeat(np.arange(len(near)), count)
+        box = np.arange(len(near)).repeat(count)
         if len(box) == 0:
-            return empty
-        azimuth = (first[box] + np.arange(len(box)) - np.repeat(np.cumsum(count) - count, count)) % cfg.azimuths
+            return np.zeros(0, np.int64), np.zeros(0), np.zeros(0)
+        azimuth = (np.arange(len(box)) + (first - (count.cumsum() - count)).repeat(count)) % cfg.azimuths
         # 2-D slab test in each box frame; t is the horizontal distance along the ray
         world_angle = heading_rad + self._azimuth_rad[azimuth]
         dx, dy = np.cos(world_angle), np.sin(world_angle)
         cb, sb = c[box, 0], s[box, 0]
         ux, uy = dx * cb + dy * sb, -dx * sb + dy * cb
+        # per box: distances to its four side planes along the box axes, then per ray
+        sides = np.array([-half[:, 0] - ox, half[:, 0] - ox, -half[:, 1] - oy, half[:, 1] - oy]).T.take(box, axis=0)
         with np.errstate(divide="ignore", invalid="ignore"):
-            tx1, tx2 = (-half[box, 0] - ox[box]) / ux, (half[box, 0] - ox[box]) / ux
-            ty1, ty2 = (-half[box, 1] - oy[box]) / uy, (half[box, 1] - oy[box]) / uy
+            tx1, tx2, ty1, ty2 = sides[:, 0] / ux, sides[:, 1] / ux, sides[:, 2] / uy, sides[:, 3] / uy
             t_in = np.maximum(np.maximum(np.minimum(tx1, tx2), np.minimum(ty1, ty2)), 0.0)
             t_out = np.minimum(np.maximum(tx1, tx2), np.maximum(ty1, ty2))
-        # vertical slab per channel: the ray height slope * t must lie in [z_lo, z_hi]
-        za, zb = z_lo[box, None] * self._inverse_slope, z_hi[box, None] * self._inverse_slope
+        # vertical slab per box and channel: the ray height slope * t must lie in [z_lo, z_hi]
+        z_lo, z_hi = boxes[:, _Z_LO], boxes[:, _Z_HI]
+        za, zb = z_lo[:, None] * self._inverse_slope, z_hi[:, None] * self._inverse_slope
         tz_in, tz_out = np.minimum(za, zb), np.maximum(za, zb)
         if self._flat.any():  # a level ray hits at any distance if the box spans the sensor height
-            straddles = (z_lo[box] <= 0) & (z_hi[box] >= 0)
+            straddles = (z_lo <= 0) & (z_hi >= 0)
             tz_in[:, self._flat] = np.where(straddles, 0.0, np.inf)[:, None]
             tz_out[:, self._flat] = np.inf
-        t_hit = np.maximum(t_in[:, None], tz_in)
-        valid = (t_hit <= np.minimum(t_out[:, None], tz_out)) & (t_hit <= self._max_distance_m)
-        pair, channel = np.nonzero(valid)
-        return azimuth[pair] * cfg.channels + channel, t_hit[pair, channel], box_intensity[box[pair]]
+        t_hit = np.maximum(t_in[:, None], tz_in.take(box, axis=0))
+        valid = (t_hit <= np.minimum(t_out[:, None], tz_out.take(box, axis=0))) & (t_hit <= self._max_distance_m)
+        hit = np.flatnonzero(valid)  # pair * channels + channel
+        pair = hit // cfg.channels
+        ray = azimuth.take(pair) * cfg.channels + (hit - pair * cfg.channels)
+        return ray, t_hit.reshape(-1).take(hit), boxes[:, _INTENSITY].take(box.take(pair))
+
+
+def _box_rows(xy_m: np.ndarray, heading_rad: np.ndarray, size_m: np.ndarray, z_lo_m: np.ndarray,
+              intensity: np.ndarray) -> np.ndarray:
+    """(n, 10) rows x, y, cos and sin of the heading, half length, half width, footprint circumradius,
+    bottom and top relative to the sensor (z_lo_m is the bottom's), return intensity of n boxes."""
+    half = size_m[:, :2] / 2
+    return np.column_stack([xy_m, np.cos(heading_rad), np.sin(heading_rad), half, np.hypot(half[:, 0], half[:, 1]),
+                            z_lo_m, z_lo_m + size_m[:, 2], intensity])
