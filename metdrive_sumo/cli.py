@@ -101,6 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
     train.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
     train.add_argument("--init", type=Path, metavar="PT", help="start from these weights (fine-tune) instead of fresh")
+    train.add_argument("--eventful-weight", type=float, default=0.0, metavar="W",
+                       help="draw samples that slow down, start off or turn with weight 1 + W (default 0: shuffle)")
 
     pipeline = commands.add_parser("pipeline", help="collect + train + install: an empty folder to a checkpoint")
     pipeline.add_argument("--out", type=Path, required=True, help="episodes in OUT/episodes, training in OUT/MODEL")
@@ -112,7 +114,8 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--seed", type=int, default=0)
     pipeline.add_argument("--workers", type=int, default=2, help="collect processes")
     pipeline.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
-    pipeline.add_argument("--dagger-rounds", type=int, default=1,
+    pipeline.add_argument("--eventful-weight", type=float, default=0.0, metavar="W", help="as `train --eventful-weight`")
+    pipeline.add_argument("--dagger-rounds", type=int, default=0,
                           help="rounds of learner-driven collection and fine-tuning after the first training")
     pipeline.add_argument("--dagger-epochs", type=int, default=1, help="fine-tuning epochs per DAgger round")
     pipeline.add_argument("--install", type=Path, metavar="PT", help="copy the best checkpoint here")
@@ -287,7 +290,7 @@ def _train(args: argparse.Namespace) -> None:
 
     settings = TrainSettings(preset=args.preset, variant=args.model, epochs=args.epochs, batch_size=args.batch_size,
                              lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
-                             init_from=str(args.init) if args.init else "")
+                             init_from=str(args.init) if args.init else "", eventful_weight=args.eventful_weight)
     result = train_folder(args.data, args.out, settings, resume=args.resume, threads=args.threads)
     last = result.history[-1] if result.history else {}
     console.print(f"best checkpoint: {result.best_path}  (last epoch: "
@@ -314,7 +317,7 @@ def _pipeline(args: argparse.Namespace) -> None:
     def train_on_episodes(out: Path, epochs: int, lr: float, init: Path | None) -> Path:
         _train(argparse.Namespace(data=episodes, out=out, preset="lite", model=args.model, epochs=epochs,
                                   batch_size=32, lr=lr, val_fraction=0.1, seed=args.seed, threads=args.threads,
-                                  resume=False, init=init))
+                                  resume=False, init=init, eventful_weight=args.eventful_weight))
         return out / "best.pt"
 
     collect_into_episodes(args.seed, None)

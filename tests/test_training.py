@@ -16,9 +16,9 @@ from metdrive_sumo.data.episode import read_episode
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, model_config, save_checkpoint
-from metdrive_sumo.training.data import TrainingData, collate, open_training_data, split_by_episode
+from metdrive_sumo.training.data import TrainingData, collate, eventful_frames, open_training_data, split_by_episode
 from metdrive_sumo.training.spec import INPUT_SPEC_KEY, InputSpec
-from metdrive_sumo.training.train import TrainSettings, lr_factor, train, train_folder
+from metdrive_sumo.training.train import TrainSettings, epoch_order, lr_factor, train, train_folder
 
 JOBS = (RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="light"),  # 207 m, about 28 s
         RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="empty", route_id="1", index=1))
@@ -111,6 +111,22 @@ def test_validation_split_holds_out_whole_episodes() -> None:
     assert not np.array_equal(split_by_episode(episodes, 0.2, seed=4)[1], val_rows)
     with pytest.raises(ValueError, match="at least 2 episodes"):
         split_by_episode(["only"] * 5, 0.2, seed=0)
+
+
+def test_eventful_frames_are_those_that_slow_start_or_turn_and_weigh_more_in_an_epoch() -> None:
+    states = np.zeros((40, 11))
+    states[:, 4] = 8.0
+    states[10:, 4] = 2.0  # slows down at row 10
+    states[30:, 3] = 0.5  # turns at row 30 (about 29 degrees)
+    eventful = eventful_frames(states, np.arange(20), horizon_rows=20)
+    assert eventful.tolist() == [True] * 20 and not eventful_frames(states, np.array([10]), 19).any()
+    flags = np.arange(1000) % 5 == 0  # a fifth eventful
+    rows = np.arange(1000)
+    shuffled = epoch_order(rows, flags, 0.0, seed=3)
+    assert sorted(shuffled.tolist()) == rows.tolist() and shuffled.tolist() == epoch_order(rows, flags, 0.0, 3).tolist()
+    weighted = epoch_order(rows, flags, 3.0, seed=3)
+    assert len(weighted) == 1000 and weighted.tolist() == epoch_order(rows, flags, 3.0, 3).tolist()
+    assert 0.4 < flags[weighted].mean() < 0.6  # 0.2 * 4 / (0.2 * 4 + 0.8) = 0.5
 
 
 def test_learning_rate_warms_up_then_follows_a_cosine() -> None:
@@ -209,7 +225,7 @@ def test_pipeline_goes_from_an_empty_folder_to_an_installed_checkpoint(tmp_path:
     import sys
 
     done = subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", "pipeline", "--out", "run", "--nets", "town02",
-                           "--routes", "2", "--route-length", "100", "--epochs", "1", "--threads", "1",
+                           "--routes", "2", "--route-length", "100", "--epochs", "1", "--threads", "1", "--dagger-rounds", "1",
                            "--install", "ck/tiny.pt"], cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     assert sorted(p.name for p in (tmp_path / "run" / "episodes").glob("*.mcap")) == [

@@ -16,6 +16,7 @@ import numpy as np
 import torch
 from torch.utils.data import Dataset
 
+from metdrive_sumo.data.features import COLUMNS
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfig
 from metdrive_sumo.training.spec import InputSpec, sensor_preset_of
@@ -31,10 +32,27 @@ class TrainingData:
     episodes: Sequence[str]  # episode id of each sample
     manifest_hash: str
     inputs: InputSpec
+    eventful: np.ndarray | None = None  # (S,) bool per sample (see eventful_frames); None: unknown
 
     def __post_init__(self) -> None:
         if len(self.episodes) != len(self.samples):
             raise ValueError(f"{len(self.episodes)} episode ids for {len(self.samples)} samples")
+        if self.eventful is not None and len(self.eventful) != len(self.samples):
+            raise ValueError(f"{len(self.eventful)} eventful flags for {len(self.samples)} samples")
+
+
+SPEED_CHANGE_MPS = 1.5  # over the label window: the ego slows down or starts off
+TURN_RAD = np.radians(20.0)  # over the label window: the ego turns
+
+
+def eventful_frames(states: np.ndarray, frames: np.ndarray, horizon_rows: int) -> np.ndarray:
+    """(S,) bool: frames whose label window (the next ``horizon_rows`` rows of an (N, 11) state array)
+    slows down, starts off or turns. Only about a fifth of expert driving does; it is what the
+    policy most needs to learn (stopping for lead cars and lights, leaving, junction turns)."""
+    now, end = states[frames], states[frames + horizon_rows]
+    speed_change_mps = end[:, COLUMNS["speed_mps"]] - now[:, COLUMNS["speed_mps"]]
+    turn_rad = np.angle(np.exp(1j * (end[:, COLUMNS["heading_rad"]] - now[:, COLUMNS["heading_rad"]])))
+    return (np.abs(speed_change_mps) > SPEED_CHANGE_MPS) | (np.abs(turn_rad) > TURN_RAD)
 
 
 def split_by_episode(episodes: Sequence[str], val_fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -77,4 +95,5 @@ def open_training_data(folder: str | Path, config: ModelConfig, history_dt_s: fl
                      policy_dt_s=1.0 / manifest["policy_hz"], control_smoothing_rows=control_smoothing_rows)
     episode_of_sample = np.searchsorted(dataset.starts, dataset.frames, side="right") - 1
     names = [episode["file"] for episode in manifest["episodes"]]
-    return TrainingData(dataset, [names[e] for e in episode_of_sample], dataset.content_hash, spec)
+    eventful = eventful_frames(dataset.states, dataset.frames, dataset.num_waypoints * dataset.waypoint_stride)
+    return TrainingData(dataset, [names[e] for e in episode_of_sample], dataset.content_hash, spec, eventful)

@@ -60,8 +60,11 @@ class TrainSettings:
     seed: int = 0
     model_overrides: dict[str, Any] = field(default_factory=dict)  # ModelConfig fields
     init_from: str = ""  # a checkpoint whose weights start the run (fine-tuning); "" starts fresh
+    eventful_weight: float = 0.0  # extra sampling weight of eventful samples (data.eventful); 0: a plain shuffle
 
     def __post_init__(self) -> None:
+        if self.eventful_weight < 0:
+            raise ValueError(f"eventful_weight must be >= 0, got {self.eventful_weight}")
         if self.epochs < 1 or self.batch_size < 2:
             raise ValueError(f"need epochs >= 1 and batch_size >= 2, got {self.epochs} and {self.batch_size}")
         if not (self.lr > 0 and self.weight_decay >= 0 and self.grad_clip_norm > 0
@@ -147,7 +150,7 @@ def _train(data: TrainingData, out_dir: Path, settings: TrainSettings, resume: b
             started_s = time.perf_counter()
             seed = epoch_seed(settings.seed, epoch)
             torch.manual_seed(seed)
-            order = train_indices[torch.randperm(len(train_indices), generator=torch.Generator().manual_seed(seed))]
+            order = epoch_order(train_indices, data.eventful, settings.eventful_weight, seed)
             train_loader = DataLoader(Subset(data.samples, order.tolist()), batch_size=settings.batch_size,
                                       num_workers=workers, collate_fn=collate, drop_last=True)
             lr = scheduler.get_last_lr()[0]
@@ -192,6 +195,17 @@ def lr_factor(step: int, total_steps: int, warmup_steps: int, final_fraction: fl
         return (step + 1) / warmup_steps
     progress = min(1.0, (step - warmup_steps) / max(1, total_steps - warmup_steps))
     return final_fraction + (1.0 - final_fraction) * 0.5 * (1.0 + math.cos(math.pi * progress))
+
+
+def epoch_order(train_indices: np.ndarray, eventful: np.ndarray | None, eventful_weight: float,
+                seed: int) -> np.ndarray:
+    """One epoch's sample order: a seeded shuffle, or, with an eventful weight, as many seeded draws
+    (with replacement) where an eventful sample weighs 1 + eventful_weight and any other 1."""
+    generator = torch.Generator().manual_seed(seed)
+    if eventful_weight == 0 or eventful is None:
+        return train_indices[torch.randperm(len(train_indices), generator=generator).numpy()]
+    weights = torch.as_tensor(1.0 + eventful_weight * eventful[train_indices], dtype=torch.float64)
+    return train_indices[torch.multinomial(weights, len(train_indices), replacement=True, generator=generator).numpy()]
 
 
 def epoch_seed(seed: int, epoch: int) -> int:
