@@ -6,9 +6,10 @@ into the executed control (DART-style): the expert's recovery afterwards becomes
 while the frames in and right after a burst are flagged ``perturbed`` so the dataset never uses
 them as labels. With a learner checkpoint (DAgger-style), the learned agent drives seeded stretches
 and the expert takes over between them: the learner's frames are flagged ``perturbed`` and the
-expert's recoveries from the states the learner leads into become the labels. Recordings keep the raw control signals; averaging the noisy ones, as the paper
-did, happens when samples are built (``EpisodeDataset(control_smoothing_rows=...)``, which uses
-``features.smooth_controls``, causal so the closed loop can do the same).
+expert's recoveries from the states the learner leads into become the labels. Recordings keep the
+raw control signals; averaging the noisy ones, as the paper did, happens when samples are built
+(``EpisodeDataset(control_smoothing_rows=...)``, which uses ``features.smooth_controls``, causal so
+the closed loop can do the same).
 """
 
 from __future__ import annotations
@@ -118,9 +119,13 @@ class TakeoverAgent:
     def __init__(self, expert: Agent, learner: Agent, seed: int, config: TakeoverConfig, policy_hz: float = 10.0) -> None:
         self.expert, self.learner = expert, learner
         self.name = f"{expert.name}+{learner.name}"
-        self.checkpoint = config.checkpoint
         self.config, self.seed, self.policy_hz = config, seed, policy_hz
         self.learner_drives = False
+
+    @property
+    def checkpoint(self) -> str:
+        """The learner's weights (the recording's metadata names them)."""
+        return self.config.checkpoint
 
     @property
     def perturbed(self) -> bool:
@@ -171,13 +176,14 @@ def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite", perturba
     """Drive one job with the expert (perturbed, or taking turns with a learner, if configured) and record it
     (in this process)."""
     from metdrive_sumo.agents.expert import ExpertAgent
-    from metdrive_sumo.agents.metdrive import MetDriveAgent
     from metdrive_sumo.data.recorder import Recorder
 
     agent: Agent = ExpertAgent()
     if perturbation is not None:
         agent = PerturbedAgent(agent, job.seed, perturbation, job.policy_hz)
     if takeover is not None:
+        from metdrive_sumo.agents.metdrive import MetDriveAgent  # torch: only where a learner drives
+
         learner = MetDriveAgent(takeover.checkpoint, threads=1, seed=job.seed)
         agent = TakeoverAgent(agent, learner, job.seed, takeover, job.policy_hz)
     path = episode_path(out_dir, job, takeover)

@@ -201,8 +201,10 @@ def epoch_order(train_indices: np.ndarray, eventful: np.ndarray | None, eventful
                 seed: int) -> np.ndarray:
     """One epoch's sample order: a seeded shuffle, or, with an eventful weight, as many seeded draws
     (with replacement) where an eventful sample weighs 1 + eventful_weight and any other 1."""
+    if eventful_weight and eventful is None:
+        raise ValueError("eventful_weight needs training data with eventful flags (open_training_data sets them)")
     generator = torch.Generator().manual_seed(seed)
-    if eventful_weight == 0 or eventful is None:
+    if eventful_weight == 0:
         return train_indices[torch.randperm(len(train_indices), generator=generator).numpy()]
     weights = torch.as_tensor(1.0 + eventful_weight * eventful[train_indices], dtype=torch.float64)
     return train_indices[torch.multinomial(weights, len(train_indices), replacement=True, generator=generator).numpy()]
