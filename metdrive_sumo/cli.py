@@ -12,7 +12,9 @@ from rich.console import Console
 from rich.table import Table
 
 from metdrive_sumo.agents.registry import AGENTS, DEFAULT_AGENT
+from metdrive_sumo.data.features import HISTORY_CONTROLS
 from metdrive_sumo.model.config import VARIANTS
+from metdrive_sumo.model.presets import PRESETS
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS
@@ -91,7 +93,7 @@ def build_parser() -> argparse.ArgumentParser:
     train = commands.add_parser("train", help="train METDrive (or a baseline/ablation) on recorded episodes")
     train.add_argument("--data", type=Path, required=True, help="folder of episodes from `collect`")
     train.add_argument("--out", type=Path, required=True, help="checkpoints, CSV log and loss curve")
-    train.add_argument("--preset", choices=("lite", "paper"), default="lite")
+    train.add_argument("--preset", choices=PRESETS, default="lite")
     train.add_argument("--model", default="metdrive", choices=VARIANTS, help="METDrive, baseline or ablation")
     train.add_argument("--epochs", type=int, default=4)
     train.add_argument("--batch-size", type=int, default=32)
@@ -103,6 +105,9 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--init", type=Path, metavar="PT", help="start from these weights (fine-tune) instead of fresh")
     train.add_argument("--eventful-weight", type=float, default=0.0, metavar="W",
                        help="draw samples that slow down, start off or turn with weight 1 + W (default 0: shuffle)")
+    train.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
+                       help="the history's steer/throttle: TransFuser's controller on the recorded path, as in the "
+                            "closed loop (default), or the recorded ones")
 
     pipeline = commands.add_parser("pipeline", help="collect + train + install: an empty folder to a checkpoint")
     pipeline.add_argument("--out", type=Path, required=True, help="episodes in OUT/episodes, training in OUT/MODEL")
@@ -115,6 +120,8 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--workers", type=int, default=2, help="collect processes")
     pipeline.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
     pipeline.add_argument("--eventful-weight", type=float, default=0.0, metavar="W", help="as `train --eventful-weight`")
+    pipeline.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
+                          help="as `train --history-controls`")
     pipeline.add_argument("--dagger-rounds", type=int, default=0,
                           help="rounds of learner-driven collection and fine-tuning after the first training")
     pipeline.add_argument("--dagger-epochs", type=int, default=1, help="fine-tuning epochs per DAgger round")
@@ -291,7 +298,8 @@ def _train(args: argparse.Namespace) -> None:
     settings = TrainSettings(preset=args.preset, variant=args.model, epochs=args.epochs, batch_size=args.batch_size,
                              lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
                              init_from=str(args.init) if args.init else "", eventful_weight=args.eventful_weight)
-    result = train_folder(args.data, args.out, settings, resume=args.resume, threads=args.threads)
+    result = train_folder(args.data, args.out, settings, history_controls=args.history_controls, resume=args.resume,
+                          threads=args.threads)
     last = result.history[-1] if result.history else {}
     console.print(f"best checkpoint: {result.best_path}  (last epoch: "
                   + ", ".join(f"{k} {v:.4g}" for k, v in last.items() if isinstance(v, float)) + ")")
@@ -317,7 +325,8 @@ def _pipeline(args: argparse.Namespace) -> None:
     def train_on_episodes(out: Path, epochs: int, lr: float, init: Path | None) -> Path:
         _train(argparse.Namespace(data=episodes, out=out, preset="lite", model=args.model, epochs=epochs,
                                   batch_size=32, lr=lr, val_fraction=0.1, seed=args.seed, threads=args.threads,
-                                  resume=False, init=init, eventful_weight=args.eventful_weight))
+                                  resume=False, init=init, eventful_weight=args.eventful_weight,
+                                  history_controls=args.history_controls))
         return out / "best.pt"
 
     collect_into_episodes(args.seed, None)

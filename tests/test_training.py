@@ -13,6 +13,7 @@ from torch.utils.data import Subset
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.agents.metdrive import MetDriveAgent
 from metdrive_sumo.data.episode import read_episode
+from metdrive_sumo.data.features import COLUMNS
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, model_config, save_checkpoint
@@ -89,6 +90,27 @@ def test_the_closed_loop_feeds_the_network_exactly_what_training_reads(recorded,
         torch.testing.assert_close(closed_loop[frame]["history"][0], sample["history"], rtol=0, atol=1e-6)
         checked += 1
     assert checked == SHADOWED_FRAMES  # every shadowed frame has labels and was compared
+
+
+def test_history_controls_can_be_the_controllers_on_the_recorded_path(recorded, data) -> None:
+    relabelled = open_training_data(recorded[0], model_config("lite"), history_controls="controller")
+    assert relabelled.inputs == InputSpec(history_controls="controller")
+    recorded_states, states = data.samples.states, relabelled.samples.states
+    pose = [COLUMNS[name] for name in ("time_s", "x_m", "y_m", "heading_rad", "speed_mps", "target_x_m", "target_y_m")]
+    np.testing.assert_array_equal(states[:, pose], recorded_states[:, pose])
+    assert torch.equal(relabelled.samples[200]["waypoints"], data.samples[200]["waypoints"])
+    after = relabelled.samples.frames + 1  # rows whose previous row has labels: they hold the controller's choice
+    steer, throttle, brake = (states[after, COLUMNS[name]] for name in ("steer", "throttle", "brake"))
+    # the controller's pedals: throttle up to 0.75 or a full brake, never both; the expert's are smooth
+    assert set(np.unique(brake)) == {0.0, 1.0} and not np.any((brake == 1.0) & (throttle > 0.0))
+    assert throttle.max() == 0.75 > recorded_states[:, COLUMNS["throttle"]].max()
+    # it steers the way the expert steered (both follow the same path)
+    assert np.corrcoef(steer, recorded_states[after, COLUMNS["steer"]])[0, 1] > 0.7
+    assert torch.equal(relabelled.samples[200]["history"][:, 1:3], torch.from_numpy(
+        states[relabelled.samples.frames[200] - 35:relabelled.samples.frames[200] + 1:5][:, [COLUMNS["steer"],
+                                                                                        COLUMNS["throttle"]]]).float())
+    with pytest.raises(ValueError, match="history_controls must be one of"):
+        open_training_data(recorded[0], model_config("lite"), history_controls="expert")
 
 
 def test_training_samples_follow_the_contract(data) -> None:
@@ -234,4 +256,5 @@ def test_pipeline_goes_from_an_empty_folder_to_an_installed_checkpoint(tmp_path:
     assert (tmp_path / "run" / "metdrive" / "train_log.csv").is_file()
     assert (tmp_path / "run" / "metdrive-dagger1" / "train_log.csv").is_file()
     assert sorted(p.name for p in (tmp_path / "ck").iterdir()) == ["tiny.pt"]
-    assert MetDriveAgent(tmp_path / "ck" / "tiny.pt").config.variant == "metdrive"
+    installed = MetDriveAgent(tmp_path / "ck" / "tiny.pt")
+    assert installed.config.variant == "metdrive" and installed.spec.history_controls == "controller"

@@ -37,9 +37,10 @@ import numpy as np
 import torch
 import zstandard
 
+from metdrive_sumo.control.pid import ControllerConfig
 from metdrive_sumo.data.episode import decode_jpeg_rgb, read_episode
-from metdrive_sumo.data.features import (COLUMNS, future_waypoints, history_features, smooth_controls,
-                                         target_point_ego)
+from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, controller_controls, future_waypoints,
+                                         history_features, smooth_controls, target_point_ego)
 
 CACHE_FORMAT = 1
 CACHE_DIR = "cache"
@@ -158,14 +159,18 @@ class EpisodeDataset(torch.utils.data.Dataset):
     ``history`` (history_len, 5) from features.history_features, ``target_point`` (2,) and
     ``waypoints`` (num_waypoints, 2) in the ego frame (x forward, y left, metres), ``speed_mps`` ().
     ``control_smoothing_rows`` > 1 averages the history's controls (features.smooth_controls).
+    ``history_controls``: "recorded" keeps the controls the recording applied; "controller" replaces them
+    by TransFuser's controller following the recorded path (features.controller_controls), which is
+    what a learned agent's history holds in the closed loop.
 
     Attributes: ``manifest`` (the cache's manifest.json), ``content_hash``, ``frames`` ((S,) global
     frame of each sample), ``starts`` ((E + 1,) first frame of each episode, then N), ``states``
-    ((N, 11), smoothed if asked), ``history_stride`` and ``waypoint_stride`` (frames).
+    ((N, 11), controls relabelled and smoothed if asked), ``history_stride`` and ``waypoint_stride`` (frames).
     """
 
     def __init__(self, folder: str | Path, history_len: int = 8, history_dt_s: float = 0.5,
-                 num_waypoints: int = 4, waypoint_dt_s: float = 0.5, control_smoothing_rows: int = 1) -> None:
+                 num_waypoints: int = 4, waypoint_dt_s: float = 0.5, control_smoothing_rows: int = 1,
+                 history_controls: str = "recorded") -> None:
         self.folder = Path(folder)
         self.manifest = build_cache(self.folder)
         self.cache = self.folder / CACHE_DIR
@@ -175,9 +180,14 @@ class EpisodeDataset(torch.utils.data.Dataset):
         self.num_waypoints = num_waypoints
         self.waypoint_stride = _rows(waypoint_dt_s, rate, "waypoint_dt_s")
         self.starts = np.load(self.cache / "episodes.npy")
+        if history_controls not in HISTORY_CONTROLS:
+            raise DatasetError(f"history_controls must be one of {', '.join(HISTORY_CONTROLS)}, got {history_controls!r}")
+        controller = ControllerConfig(step_dt_s=1.0 / rate, waypoint_dt_s=waypoint_dt_s)
         states = np.load(self.cache / "states.npy")
-        self.states = states if control_smoothing_rows == 1 else np.concatenate([
-            smooth_controls(states[a:b], control_smoothing_rows) for a, b in zip(self.starts[:-1], self.starts[1:])])
+        episodes = [states[a:b] for a, b in zip(self.starts[:-1], self.starts[1:])]
+        if history_controls == "controller":
+            episodes = [controller_controls(rows, num_waypoints, self.waypoint_stride, controller) for rows in episodes]
+        self.states = np.concatenate([smooth_controls(rows, control_smoothing_rows) for rows in episodes])
         self.frames = self._sample_frames(np.load(self.cache / "perturbed.npy"))
         self._files: dict[str, np.ndarray] | None = None  # memory maps, opened per process on first use
 

@@ -14,12 +14,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from metdrive_sumo.control.pid import ControllerConfig, ControllerState, waypoints_to_control
 from metdrive_sumo.types import Route
 
 HISTORY_FEATURES = ("theta_rad", "steer", "throttle", "dx", "dy")  # the temporal branch's input channels
+HISTORY_CONTROLS = ("controller", "recorded")  # where training takes the history's controls from
 
-__all__ = ["HISTORY_FEATURES", "EgoRecord", "ego_records_to_array", "history_features", "target_point_ego",
-           "future_waypoints", "next_target", "to_ego_frame", "smooth_controls"]
+__all__ = ["HISTORY_CONTROLS", "HISTORY_FEATURES", "EgoRecord", "ego_records_to_array", "history_features", "target_point_ego",
+           "future_waypoints", "next_target", "to_ego_frame", "smooth_controls", "controller_controls"]
 
 
 @dataclass(frozen=True)
@@ -89,6 +91,28 @@ def smooth_controls(states: np.ndarray, window: int) -> np.ndarray:
     first = np.maximum(rows - window + 1, 0)
     smoothed[:, columns] = (sums[rows + 1] - sums[first]) / (rows + 1 - first)[:, None]
     return smoothed
+
+
+def controller_controls(states: np.ndarray, num_waypoints: int, waypoint_stride: int,
+                        config: ControllerConfig) -> np.ndarray:
+    """A copy of one episode's (N, 11) states whose steer, throttle and brake are what TransFuser's
+    controller applies when it follows the episode's own future waypoints.
+
+    The closed loop's history holds the controller's outputs, not the expert's (pure pursuit and
+    smooth pedals; the controller's throttle is nearly 0 or 0.75), so training reads the same kind.
+    Row r gets the control chosen at row r - 1, as a snapshot carries the inputs applied before it;
+    rows without a full label window, and row 0, keep the recorded ones.
+    """
+    relabelled = np.array(states, dtype=np.float64)
+    state = ControllerState(config)
+    columns = [COLUMNS["steer"], COLUMNS["throttle"], COLUMNS["brake"]]
+    for row in range(len(states) - 1):
+        waypoints = future_waypoints(states, row, num_waypoints, waypoint_stride)
+        if waypoints is None:
+            break
+        control = waypoints_to_control(waypoints, float(states[row, COLUMNS["speed_mps"]]), state).control
+        relabelled[row + 1, columns] = control.steer, control.throttle, control.brake
+    return relabelled
 
 
 def target_point_ego(states: np.ndarray, current: int) -> np.ndarray:

@@ -33,7 +33,7 @@ class FrozenDriver:
 
     def __init__(self, model: METDrive, example: Mapping[str, torch.Tensor]) -> None:
         model.check_inputs(example)  # a bad example fails here with its own message, not inside the tracer
-        self.keys = tuple(key for key in ("image", "bev", "history", "target_point", "speed_mps") if key in example)
+        self.keys = tuple(model.input_shapes())
         self.shapes = {key: tuple(example[key].shape) for key in self.keys}
         wrapper = _PositionalInputs(model, self.keys).eval()
         with torch.no_grad(), warnings.catch_warnings():

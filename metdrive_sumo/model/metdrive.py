@@ -70,20 +70,24 @@ class METDrive(nn.Module):
                                     self.config.tg_alpha, self.config.tg_beta, self.config.tg_detach_full)
         return {"loss": l1 + self.config.tg_weight * tg, "l1": l1, "tg": tg}
 
-    def check_inputs(self, inputs: Mapping[str, torch.Tensor]) -> None:
-        """Raise ValueError naming the first missing or mis-shaped input."""
+    def input_shapes(self) -> dict[str, tuple[int | None, ...]]:
+        """The inputs this network reads and their shapes (None: the batch)."""
         c = self.config
-        expected: dict[str, tuple[int | None, ...]] = {
+        shapes: dict[str, tuple[int | None, ...]] = {
             "image": (None, 3, *c.image_hw),
             "bev": (None, c.bev_channels, *c.bev_hw),
             "target_point": (None, 2),
         }
         if self.temporal is not None:
-            expected["history"] = (None, c.history_len, len(HISTORY_FEATURES))
+            shapes["history"] = (None, c.history_len, len(HISTORY_FEATURES))
         if c.use_speed:
-            expected["speed_mps"] = (None,)
+            shapes["speed_mps"] = (None,)
+        return shapes
+
+    def check_inputs(self, inputs: Mapping[str, torch.Tensor]) -> None:
+        """Raise ValueError naming the first missing or mis-shaped input."""
         batch = None
-        for key, shape in expected.items():
+        for key, shape in self.input_shapes().items():
             if key not in inputs:
                 raise ValueError(f"model input {key!r} is missing")
             actual = tuple(inputs[key].shape)

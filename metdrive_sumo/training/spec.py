@@ -22,6 +22,8 @@ class InputSpec:
     throttle and brake the trailing mean over ``control_smoothing_rows`` steps
     (features.smooth_controls); the model's own config fixes their count (``history_len``) and the
     waypoint spacing. Training images went through JPEG at ``jpeg_quality`` (0: raw renders).
+    ``history_controls`` says where training took the history's controls from (data.dataset.HISTORY_CONTROLS);
+    in the closed loop they are always the controls the agent applied.
     """
 
     sensor_preset: str = "lite"
@@ -29,6 +31,7 @@ class InputSpec:
     policy_dt_s: float = 0.1
     control_smoothing_rows: int = 1
     jpeg_quality: int = RECORDED_JPEG_QUALITY
+    history_controls: str = "recorded"
 
     def __post_init__(self) -> None:
         if self.sensor_preset not in SENSOR_PRESETS:
