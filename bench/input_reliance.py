@@ -18,6 +18,7 @@ import torch
 
 from metdrive_sumo.model.checkpoint import load_checkpoint
 from metdrive_sumo.training.data import collate, open_training_data
+from metdrive_sumo.training.spec import InputSpec
 
 Batch = dict[str, torch.Tensor]
 
@@ -47,7 +48,9 @@ def main() -> None:
 
     model, config, extra = load_checkpoint(args.checkpoint)
     model.eval()
-    data = open_training_data(args.data, config)
+    spec = InputSpec.from_checkpoint_extra(extra, args.checkpoint)  # the inputs as the checkpoint was trained
+    data = open_training_data(args.data, config, spec.history_stride * spec.policy_dt_s, spec.control_smoothing_rows,
+                              spec.history_controls)
     held_out = set(extra["dataset"]["val_episodes"])
     rows = np.array([i for i, episode in enumerate(data.episodes) if episode in held_out])
     rng = np.random.default_rng(args.seed)

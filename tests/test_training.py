@@ -19,7 +19,8 @@ from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, model_config, save_checkpoint
 from metdrive_sumo.training.data import TrainingData, collate, eventful_frames, open_training_data, split_by_episode
 from metdrive_sumo.training.spec import INPUT_SPEC_KEY, InputSpec
-from metdrive_sumo.training.train import TrainSettings, epoch_order, lr_factor, train, train_folder
+from metdrive_sumo.training.train import (TrainSettings, drop_history_controls, epoch_order, lr_factor, train,
+                                          train_folder)
 
 JOBS = (RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="light"),  # 207 m, about 28 s
         RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="empty", route_id="1", index=1))
@@ -111,6 +112,23 @@ def test_history_controls_can_be_the_controllers_on_the_recorded_path(recorded, 
                                                                                         COLUMNS["throttle"]]]).float())
     with pytest.raises(ValueError, match="history_controls must be one of"):
         open_training_data(recorded[0], model_config("lite"), history_controls="expert")
+
+
+def test_history_dropout_zeroes_the_controls_of_a_seeded_share_of_samples(data) -> None:
+    batch = collate([data.samples[i] for i in range(0, len(data.samples), 4)])
+    torch.manual_seed(0)
+    dropped = drop_history_controls(batch, 0.5)
+    torch.manual_seed(0)
+    assert torch.equal(drop_history_controls(batch, 0.5)["history"], dropped["history"])
+    controls, kept = [1, 2], [0, 3, 4]  # steer, throttle; theta, dx, dy
+    assert torch.equal(dropped["history"][:, :, kept], batch["history"][:, :, kept])
+    assert torch.equal(dropped["waypoints"], batch["waypoints"]) and torch.equal(dropped["image"], batch["image"])
+    had_controls = (batch["history"][:, :, controls] != 0).any(dim=(1, 2))
+    zeroed = had_controls & (dropped["history"][:, :, controls] == 0).all(dim=(1, 2))
+    assert had_controls.sum() > 60 and 0.3 < zeroed.sum() / had_controls.sum() < 0.7
+    assert drop_history_controls(batch, 0.0) is batch
+    with pytest.raises(ValueError, match="history_dropout must be in"):
+        TrainSettings(history_dropout=1.0)
 
 
 def test_training_samples_follow_the_contract(data) -> None:

@@ -30,6 +30,7 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from torch.utils.data import DataLoader, Subset
 
+from metdrive_sumo.data.features import HISTORY_FEATURES
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.model.losses import temporal_guidance_loss, waypoint_l1_loss
@@ -61,10 +62,13 @@ class TrainSettings:
     model_overrides: dict[str, Any] = field(default_factory=dict)  # ModelConfig fields
     init_from: str = ""  # a checkpoint whose weights start the run (fine-tuning); "" starts fresh
     eventful_weight: float = 0.0  # extra sampling weight of eventful samples (data.eventful); 0: a plain shuffle
+    history_dropout: float = 0.0  # share of training samples whose history controls are zeroed (drop_history_controls)
 
     def __post_init__(self) -> None:
         if self.eventful_weight < 0:
             raise ValueError(f"eventful_weight must be >= 0, got {self.eventful_weight}")
+        if not 0 <= self.history_dropout < 1:
+            raise ValueError(f"history_dropout must be in [0, 1), got {self.history_dropout}")
         if self.epochs < 1 or self.batch_size < 2:
             raise ValueError(f"need epochs >= 1 and batch_size >= 2, got {self.epochs} and {self.batch_size}")
         if not (self.lr > 0 and self.weight_decay >= 0 and self.grad_clip_norm > 0
@@ -156,7 +160,7 @@ def _train(data: TrainingData, out_dir: Path, settings: TrainSettings, resume: b
             train_loader = DataLoader(Subset(data.samples, order.tolist()), batch_size=settings.batch_size,
                                       num_workers=workers, collate_fn=collate, drop_last=True)
             lr = scheduler.get_last_lr()[0]
-            metrics = _train_epoch(model, train_loader, optimizer, scheduler, settings.grad_clip_norm,
+            metrics = _train_epoch(model, train_loader, optimizer, scheduler, settings,
                                    lambda status: progress.update(task, advance=1, status=status))
             train_s = time.perf_counter() - started_s
             metrics |= evaluate(model, val_loader)
@@ -217,18 +221,34 @@ def epoch_seed(seed: int, epoch: int) -> int:
     return int(np.random.SeedSequence([seed, epoch]).generate_state(1)[0])
 
 
+def drop_history_controls(batch: dict[str, torch.Tensor], probability: float) -> dict[str, torch.Tensor]:
+    """The batch with the history's steer and throttle zeroed in a random share ``probability`` of its
+    samples (torch's global generator, seeded per epoch).
+
+    Against the copycat shortcut of a policy that reads its own past controls (ChauffeurNet's past
+    motion dropout): in those samples the waypoints must come from perception and the ego's motion.
+    """
+    if probability == 0 or "history" not in batch:
+        return batch
+    history = batch["history"].clone()
+    dropped = torch.rand(len(history)) < probability
+    for channel in ("steer", "throttle"):
+        history[dropped, :, HISTORY_FEATURES.index(channel)] = 0.0
+    return {**batch, "history": history}
+
+
 def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Optimizer,
-                 scheduler: torch.optim.lr_scheduler.LRScheduler, grad_clip_norm: float,
+                 scheduler: torch.optim.lr_scheduler.LRScheduler, settings: TrainSettings,
                  on_step: Any) -> dict[str, float]:
     model.train()
     sums, count = {"train_loss": 0.0, "train_l1": 0.0, "train_tg": 0.0}, 0
     for step, batch in enumerate(loader):
-        losses = model.loss(batch)
+        losses = model.loss(drop_history_controls(batch, settings.history_dropout))
         if not torch.isfinite(losses["loss"]):
             raise ValueError(f"training loss became {losses['loss'].item()} at step {step} of the epoch: lower the lr")
         optimizer.zero_grad(set_to_none=True)
         losses["loss"].backward()
-        torch.nn.utils.clip_grad_norm_(model.parameters(), grad_clip_norm)
+        torch.nn.utils.clip_grad_norm_(model.parameters(), settings.grad_clip_norm)
         optimizer.step()
         scheduler.step()
         size = len(batch["waypoints"])
