@@ -20,8 +20,9 @@ from metdrive_sumo.types import Route
 HISTORY_FEATURES = ("theta_rad", "steer", "throttle", "dx", "dy")  # the temporal branch's input channels
 HISTORY_CONTROLS = ("controller", "recorded")  # where training takes the history's controls from
 
-__all__ = ["HISTORY_CONTROLS", "HISTORY_FEATURES", "EgoRecord", "ego_records_to_array", "history_features", "target_point_ego",
-           "future_waypoints", "next_target", "to_ego_frame", "smooth_controls", "controller_controls"]
+__all__ = ["HISTORY_CONTROLS", "HISTORY_FEATURES", "EgoRecord", "ego_records_to_array", "history_features",
+           "target_point_ego", "future_waypoints", "next_target", "to_ego_frame", "smooth_controls",
+           "controller_controls"]
 
 
 @dataclass(frozen=True)

@@ -6,6 +6,7 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
+from metdrive_sumo.data.features import HISTORY_CONTROLS
 from metdrive_sumo.model.checkpoint import CheckpointError
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS, RigConfig
@@ -22,7 +23,7 @@ class InputSpec:
     throttle and brake the trailing mean over ``control_smoothing_rows`` steps
     (features.smooth_controls); the model's own config fixes their count (``history_len``) and the
     waypoint spacing. Training images went through JPEG at ``jpeg_quality`` (0: raw renders).
-    ``history_controls`` says where training took the history's controls from (data.dataset.HISTORY_CONTROLS);
+    ``history_controls`` says where training took the history's controls from (features.HISTORY_CONTROLS);
     in the closed loop they are always the controls the agent applied.
     """
 
@@ -34,6 +35,9 @@ class InputSpec:
     history_controls: str = "recorded"
 
     def __post_init__(self) -> None:
+        if self.history_controls not in HISTORY_CONTROLS:
+            raise ValueError(f"unknown history_controls {self.history_controls!r}; choose one of "
+                             f"{', '.join(HISTORY_CONTROLS)}")
         if self.sensor_preset not in SENSOR_PRESETS:
             raise ValueError(f"unknown sensor preset {self.sensor_preset!r}; choose one of {', '.join(SENSOR_PRESETS)}")
         if self.history_stride < 1 or self.control_smoothing_rows < 1:
