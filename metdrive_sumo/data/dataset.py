@@ -182,11 +182,11 @@ class EpisodeDataset(torch.utils.data.Dataset):
         self.starts = np.load(self.cache / "episodes.npy")
         if history_controls not in HISTORY_CONTROLS:
             raise DatasetError(f"history_controls must be one of {', '.join(HISTORY_CONTROLS)}, got {history_controls!r}")
-        controller = ControllerConfig(step_dt_s=1.0 / rate, waypoint_dt_s=waypoint_dt_s)
         states = np.load(self.cache / "states.npy")
         episodes = [states[a:b] for a, b in zip(self.starts[:-1], self.starts[1:])]
         if history_controls == "controller":
-            episodes = [controller_controls(rows, num_waypoints, self.waypoint_stride, controller) for rows in episodes]
+            controller = ControllerConfig(step_dt_s=1.0 / rate, waypoint_dt_s=waypoint_dt_s)
+            episodes = [controller_controls(rows, num_waypoints, controller) for rows in episodes]
         self.states = np.concatenate([smooth_controls(rows, control_smoothing_rows) for rows in episodes])
         self.frames = self._sample_frames(np.load(self.cache / "perturbed.npy"))
         self._files: dict[str, np.ndarray] | None = None  # memory maps, opened per process on first use

@@ -94,10 +94,10 @@ def smooth_controls(states: np.ndarray, window: int) -> np.ndarray:
     return smoothed
 
 
-def controller_controls(states: np.ndarray, num_waypoints: int, waypoint_stride: int,
-                        config: ControllerConfig) -> np.ndarray:
-    """A copy of one episode's (N, 11) states whose steer, throttle and brake are what TransFuser's
-    controller applies when it follows the episode's own future waypoints.
+def controller_controls(states: np.ndarray, num_waypoints: int, config: ControllerConfig) -> np.ndarray:
+    """A copy of one episode's (N, 11) states (rows ``config.step_dt_s`` apart) whose steer, throttle and
+    brake are what TransFuser's controller applies when it follows the episode's own future waypoints
+    (``num_waypoints``, ``config.waypoint_dt_s`` apart).
 
     The closed loop's history holds the controller's outputs, not the expert's (pure pursuit and
     smooth pedals; the controller's throttle is nearly 0 or 0.75), so training reads the same kind.
@@ -105,6 +105,7 @@ def controller_controls(states: np.ndarray, num_waypoints: int, waypoint_stride:
     rows without a full label window, and row 0, keep the recorded ones.
     """
     relabelled = np.array(states, dtype=np.float64)
+    waypoint_stride = round(config.waypoint_dt_s / config.step_dt_s)
     state = ControllerState(config)
     columns = [COLUMNS["steer"], COLUMNS["throttle"], COLUMNS["brake"]]
     for row in range(len(states) - 1):
