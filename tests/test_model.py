@@ -42,7 +42,8 @@ def test_every_variant_builds_runs_and_has_its_losses(variant: str) -> None:
     output = model.eval()(batch)
     assert set(output) == {"waypoints"} and output["waypoints"].shape == (2, 4, 2)
     losses = model.train().loss(batch)
-    assert set(losses) == {"loss", "l1", "tg"} and all(torch.isfinite(v) for v in losses.values())
+    assert set(losses) == {"loss", "l1", "tg", "occupancy"} and all(torch.isfinite(v) for v in losses.values())
+    assert losses["occupancy"] == 0 and model.perception.occupancy_head is None  # off unless asked
     assert (losses["tg"] > 0) == model.config.uses_tg_loss
     if model.config.has_temporal_branch:
         partials = model(batch, with_partials=True)
@@ -70,6 +71,25 @@ def test_every_parameter_of_both_branches_gets_a_gradient() -> None:
     assert no_grad == []
     assert any(n.startswith("temporal.") for n, _ in model.named_parameters())
     assert any(n.startswith("perception.fusions.") for n, _ in model.named_parameters())
+
+
+def test_occupancy_head_trains_the_lidar_branch_and_leaves_the_driving_output_alone() -> None:
+    torch.manual_seed(0)
+    model = build_model("lite", "metdrive", occupancy_weight=1.0, **SMALL)
+    batch = make_batch(model.config, 2)
+    batch["occupancy"] = (torch.rand(2, 1, 16, 16, generator=torch.Generator().manual_seed(1)) > 0.9).float()
+    with torch.no_grad():
+        plain, with_occupancy = model.eval()(batch), model(batch, with_occupancy=True)
+    assert with_occupancy["occupancy_logits"].shape == (2, 1, 16, 16)  # the 64x64 BEV's extent, 4x coarser
+    torch.testing.assert_close(plain["waypoints"], with_occupancy["waypoints"])
+    losses = model.train().loss(batch)
+    assert losses["occupancy"] > 0
+    torch.testing.assert_close(losses["loss"], losses["l1"] + losses["tg"] + losses["occupancy"])
+    losses["occupancy"].backward()
+    assert model.perception.lidar_encoder.stem[0].weight.grad.abs().sum() > 0
+    assert model.perception.fusions[-1].position.grad.abs().sum() > 0  # through the fusion too
+    with pytest.raises(ValueError, match="no occupancy head"):
+        build_model("lite", "metdrive", **SMALL)(batch, with_occupancy=True)
 
 
 def test_tg_loss_zero_when_halves_agree_and_positive_otherwise() -> None:

@@ -11,6 +11,7 @@ import sumolib
 from metdrive_sumo.sensors import (
     BevConfig, Camera, CameraConfig, Lidar, LidarConfig, RigConfig, SensorRig, TownGeometry, lidar_to_bev,
 )
+from metdrive_sumo.sensors.bev import box_occupancy
 from metdrive_sumo.sensors.camera import clip_near_plane, lamp_quads_m, lamps_lit
 from metdrive_sumo.sensors.geometry import GeometryError
 from metdrive_sumo.types import Actors, ActorKind, EgoState, Snapshot
@@ -208,6 +209,19 @@ def test_near_plane_clipping_of_flat_polygons():
     clipped = vertices[3:]
     assert np.all(clipped[:, 2] >= near - 1e-12)
     assert sorted(map(tuple, np.round(clipped, 9))) == [(-1, 1, 0.5), (-1, 1, 3), (1, 1, 0.5), (1, 1, 3)]
+
+
+def test_box_occupancy_marks_the_cells_under_each_box_on_the_bev_extent():
+    config = BevConfig(pixels_per_m=4.0)  # 32 m ahead, 16 m to each side: 32 x 32 cells of 1 m
+    car_ahead = [10.0, -3.0, 0.0, 4.5, 1.8]  # 10 m ahead, 3 m to the right, same heading
+    crossing = [20.0, 6.0, np.pi / 2, 4.0, 2.0]  # 20 m ahead, 6 m to the left, across
+    behind = [-5.0, 0.0, 0.0, 4.5, 1.8]
+    grid = box_occupancy(np.array([car_ahead, crossing, behind]), config)
+    assert grid.shape == (32, 32) and grid.dtype == np.uint8
+    assert grid[20:24, 19].all() and grid[18, 19] == 0 and grid[25, 19] == 0  # x 7.75..12.25 m: rows 20-23
+    assert grid[12, 9:12].all() and grid[12, 5] == 0 and grid[12, 14] == 0  # across: 4 m along y
+    assert grid[28:].sum() == 0 and grid.sum() < 40
+    assert box_occupancy(np.zeros((0, 5)), config).sum() == 0
 
 
 def test_bev_counts_match_the_points():

@@ -13,7 +13,7 @@ from torch.utils.data import Subset
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.agents.metdrive import MetDriveAgent
 from metdrive_sumo.data.episode import read_episode
-from metdrive_sumo.data.features import COLUMNS
+from metdrive_sumo.data.features import COLUMNS, to_ego_frame
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, model_config, save_checkpoint
@@ -129,6 +129,28 @@ def test_history_dropout_zeroes_the_controls_of_a_seeded_share_of_samples(data) 
     assert drop_history_controls(batch, 0.0) is batch
     with pytest.raises(ValueError, match="history_dropout must be in"):
         TrainSettings(history_dropout=1.0)
+
+
+def test_occupancy_labels_mark_the_recorded_actors(recorded, data) -> None:
+    episode = read_episode(recorded[0] / "town02-000.mcap")
+    lidar, bev = episode.rig.lidar, episode.rig.bev
+    checked = 0
+    for frame in range(len(episode)):
+        s = episode.states[frame]
+        centres = to_ego_frame(episode.actor_boxes[frame][:, :2], s[COLUMNS["x_m"]], s[COLUMNS["y_m"]],
+                               s[COLUMNS["heading_rad"]]) - (lidar.mount_x_m, lidar.mount_y_m)
+        cells = np.floor(np.column_stack([bev.forward_m - centres[:, 0], bev.half_width_m - centres[:, 1]])
+                         * bev.pixels_per_m / 4).astype(int)  # 1 m cells on the lite BEV
+        inside = (cells >= 0).all(axis=1) & (cells < 32).all(axis=1)
+        near = (cells >= -4).all(axis=1) & (cells < 36).all(axis=1)  # may reach into the grid
+        grid = episode.occupancy(frame)
+        assert grid[cells[inside, 0], cells[inside, 1]].all()  # every actor's centre cell is occupied ...
+        length_m, width_m = episode.actor_boxes[frame][near, 3], episode.actor_boxes[frame][near, 4]
+        assert grid.sum() <= np.sum((np.ceil(length_m) + 2) * (np.ceil(width_m) + 2))  # ... and little else
+        checked += int(inside.sum())
+    assert checked > 20
+    sample_frame = int(data.samples.frames[100])
+    assert torch.equal(data.samples[100]["occupancy"][0], torch.from_numpy(episode.occupancy(sample_frame)).float())
 
 
 def test_training_samples_follow_the_contract(data) -> None:

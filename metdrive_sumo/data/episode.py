@@ -42,6 +42,7 @@ from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoderFactory
 
 from metdrive_sumo.data.features import COLUMNS, EgoRecord, ego_records_to_array, to_ego_frame
 from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfig, lidar_to_bev
+from metdrive_sumo.sensors.bev import box_occupancy
 
 CAMERA, LIDAR, TF, SCENE = "/camera", "/lidar", "/tf", "/scene"
 EGO, TARGET, LIGHT, CONTROL, WAYPOINTS = "/ego", "/target", "/light", "/control", "/waypoints"
@@ -129,6 +130,13 @@ class Episode:
         target = to_ego_frame(s[[COLUMNS["target_x_m"], COLUMNS["target_y_m"]]], s[COLUMNS["x_m"]], s[COLUMNS["y_m"]],
                               s[COLUMNS["heading_rad"]]) - (lidar.mount_x_m, lidar.mount_y_m)
         return lidar_to_bev(self.lidar_xyzi[frame], self.rig.bev, target)
+
+    def occupancy(self, frame: int) -> np.ndarray:
+        """(rows, cols) uint8 ground-truth occupancy of the other actors on the BEV's extent (box_occupancy)."""
+        s, lidar, boxes = self.states[frame], self.rig.lidar, self.actor_boxes[frame]
+        heading = s[COLUMNS["heading_rad"]]
+        xy = to_ego_frame(boxes[:, :2], s[COLUMNS["x_m"]], s[COLUMNS["y_m"]], heading) - (lidar.mount_x_m, lidar.mount_y_m)
+        return box_occupancy(np.column_stack([xy, boxes[:, 2] - heading, boxes[:, 3:5]]), self.rig.bev)
 
 
 def read_episode(path: str | Path) -> Episode:

@@ -29,12 +29,14 @@ supervised by the ground truth through L1, and TG pulls each half-window's predi
 so the temporal branch must carry consistent information in both halves of the history; without
 the stop-gradient the TG term would also drag the full prediction toward the weaker partial ones.
 
-Total loss = L1(ŷ, ground truth) + λ · L_TG (λ = ``ModelConfig.tg_weight``).
+Total loss = L1(ŷ, ground truth) + λ · L_TG (λ = ``ModelConfig.tg_weight``), plus, with an
+occupancy head, ``occupancy_weight`` · the auxiliary BEV occupancy BCE (:func:`occupancy_loss`).
 """
 
 from __future__ import annotations
 
 import torch
+import torch.nn.functional as F
 
 
 def waypoint_l1_loss(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
@@ -50,3 +52,9 @@ def temporal_guidance_loss(full: torch.Tensor, recent: torch.Tensor, past: torch
     near = ((recent[:, :half] - target[:, :half]) ** 2).sum(-1).mean()
     far = ((past[:, half:] - target[:, half:]) ** 2).sum(-1).mean()
     return alpha * near + beta * far
+
+
+def occupancy_loss(logits: torch.Tensor, target: torch.Tensor, pos_weight: float) -> torch.Tensor:
+    """Binary cross-entropy of (B, 1, h, w) occupancy logits against a {0, 1} grid, occupied cells
+    weighted ``pos_weight`` (they are a few percent of the grid), averaged over all cells."""
+    return F.binary_cross_entropy_with_logits(logits, target, pos_weight=torch.tensor(pos_weight))

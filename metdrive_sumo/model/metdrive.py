@@ -10,7 +10,9 @@ Inputs, a dict of batch-first float32 tensors:
 Output: ``waypoints`` (B, K, 2) ego frame metres, ``waypoint_dt_s`` apart as trained (TransFuser:
 the first 0.5 s ahead). With ``with_partials=True`` also ``waypoints_recent`` and
 ``waypoints_past``, decoded from the temporal features masked to the recent / past half of the
-history (see :mod:`.losses`). The three decodes run as one batch of 3B.
+history (see :mod:`.losses`). The three decodes run as one batch of 3B. With
+``with_occupancy=True`` (a model with ``occupancy_weight`` > 0) also ``occupancy_logits``
+(B, 1, Hb / 4, Wb / 4), the auxiliary BEV occupancy of the other actors.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from torch import nn
 
 from .config import ModelConfig
 from .decoder import WaypointDecoder
-from .losses import temporal_guidance_loss, waypoint_l1_loss
+from .losses import occupancy_loss, temporal_guidance_loss, waypoint_l1_loss
 from .perception import PerceptionBranch
 from .temporal import HISTORY_FEATURES, WINDOWS, TemporalBranch, window_keep_mask
 
@@ -40,35 +42,44 @@ class METDrive(nn.Module):
         fused_dim = config.feature_dim + (config.temporal_dim if self.temporal is not None else 0)
         self.decoder = WaypointDecoder(fused_dim, config.join_sizes, config.gru_hidden, config.num_waypoints)
 
-    def forward(self, inputs: Mapping[str, torch.Tensor], with_partials: bool = False) -> dict[str, torch.Tensor]:
+    def forward(self, inputs: Mapping[str, torch.Tensor], with_partials: bool = False,
+                with_occupancy: bool = False) -> dict[str, torch.Tensor]:
         self.check_inputs(inputs)
         speed = inputs["speed_mps"] if self.config.use_speed else None
-        geometric = self.perception(inputs["image"], inputs["bev"], speed)
+        geometric, occupancy = self.perception(inputs["image"], inputs["bev"], speed, with_occupancy)
+        output = {} if occupancy is None else {"occupancy_logits": occupancy}
         target_point = inputs["target_point"]
         if self.temporal is None:
             if with_partials:
                 raise ValueError(f"variant {self.config.variant!r} has no temporal branch to mask")
-            return {"waypoints": self.decoder(geometric, target_point)}
+            return {"waypoints": self.decoder(geometric, target_point), **output}
         if not with_partials:
             temporal = self.temporal(inputs["history"], None)
-            return {"waypoints": self.decoder(torch.cat([geometric, temporal], dim=1), target_point)}
+            return {"waypoints": self.decoder(torch.cat([geometric, temporal], dim=1), target_point), **output}
         batch, windows = geometric.shape[0], len(WINDOWS)
         keep = torch.stack([window_keep_mask(self.config.history_len, w) for w in WINDOWS])
         keep = keep.to(geometric.device).repeat_interleave(batch, dim=0)
         temporal = self.temporal(inputs["history"].repeat(windows, 1, 1), keep)
         fused = torch.cat([geometric.repeat(windows, 1), temporal], dim=1)
         waypoints = self.decoder(fused, target_point.repeat(windows, 1)).split(batch)
-        return {OUTPUT_KEYS[w]: wp for w, wp in zip(WINDOWS, waypoints)}
+        return {**{OUTPUT_KEYS[w]: wp for w, wp in zip(WINDOWS, waypoints)}, **output}
 
     def loss(self, batch: Mapping[str, torch.Tensor]) -> dict[str, torch.Tensor]:
-        """``batch`` = model inputs + ground-truth ``waypoints`` (B, K, 2) -> {loss, l1, tg} scalars."""
-        output = self(batch, with_partials=self.config.uses_tg_loss)
+        """``batch`` = model inputs + ground-truth ``waypoints`` (B, K, 2) (+ ``occupancy`` (B, 1, h, w)
+        with an occupancy head) -> {loss, l1, tg, occupancy} scalars."""
+        c = self.config
+        with_occupancy = c.occupancy_weight > 0
+        output = self(batch, with_partials=c.uses_tg_loss, with_occupancy=with_occupancy)
         l1 = waypoint_l1_loss(output["waypoints"], batch["waypoints"])
-        if not self.config.uses_tg_loss:
-            return {"loss": l1, "l1": l1, "tg": torch.zeros_like(l1)}
-        tg = temporal_guidance_loss(output["waypoints"], output["waypoints_recent"], output["waypoints_past"],
-                                    self.config.tg_alpha, self.config.tg_beta, self.config.tg_detach_full)
-        return {"loss": l1 + self.config.tg_weight * tg, "l1": l1, "tg": tg}
+        tg = torch.zeros_like(l1)
+        if c.uses_tg_loss:
+            tg = temporal_guidance_loss(output["waypoints"], output["waypoints_recent"], output["waypoints_past"],
+                                        c.tg_alpha, c.tg_beta, c.tg_detach_full)
+        occupancy = torch.zeros_like(l1)
+        if with_occupancy:
+            occupancy = occupancy_loss(output["occupancy_logits"], batch["occupancy"], c.occupancy_pos_weight)
+        return {"loss": l1 + c.tg_weight * tg + c.occupancy_weight * occupancy, "l1": l1, "tg": tg,
+                "occupancy": occupancy}
 
     def input_shapes(self) -> dict[str, tuple[int | None, ...]]:
         """The inputs this network reads and their shapes (None: the batch)."""

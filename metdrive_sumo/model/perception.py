@@ -5,6 +5,10 @@ At each fused stage both feature maps are average-pooled to fixed anchor grids, 
 through self-attention, and the result is upsampled bilinearly and added back to both maps. After
 the last stage each map is globally pooled, projected to ``feature_dim`` and the two are summed:
 that is the geometric feature F_g.
+
+With ``occupancy_weight`` > 0 an :class:`OccupancyHead` decodes the fused LiDAR map into a BEV
+occupancy of the other actors, trained against the ground truth (TransFuser's auxiliary BEV task,
+one class): it makes the LiDAR branch and the fusion carry where the other road users are.
 """
 
 from __future__ import annotations
@@ -94,8 +98,27 @@ class FusionTransformer(nn.Module):
         return image, lidar
 
 
+class OccupancyHead(nn.Module):
+    """Top-down decoder: the last fused LiDAR map, upsampled onto the stride-8 one, -> occupancy logits."""
+
+    SKIP_STAGE = 1  # the LiDAR stage (stride 8) whose map adds detail
+
+    def __init__(self, config: ModelConfig) -> None:
+        super().__init__()
+        skip = config.widths[self.SKIP_STAGE]
+        self.reduce = nn.Conv2d(config.widths[-1], skip, 1)
+        self.refine = nn.Sequential(nn.Conv2d(2 * skip, skip, 3, padding=1), nn.ReLU(inplace=True), nn.Conv2d(skip, 1, 1))
+        self.out_hw = (config.bev_hw[0] // 4, config.bev_hw[1] // 4)  # sensors.bev.OCCUPANCY_DOWNSAMPLE
+
+    def forward(self, deep: torch.Tensor, skip: torch.Tensor) -> torch.Tensor:
+        x = F.interpolate(self.reduce(deep), size=skip.shape[2:], mode="bilinear", align_corners=False)
+        x = self.refine(torch.cat([x, skip], dim=1))
+        return F.interpolate(x, size=self.out_hw, mode="bilinear", align_corners=False)
+
+
 class PerceptionBranch(nn.Module):
-    """Image (B, 3, H, W) in [0, 1] + BEV (B, C, Hb, Wb) -> F_g (B, feature_dim)."""
+    """Image (B, 3, H, W) in [0, 1] + BEV (B, C, Hb, Wb) -> F_g (B, feature_dim) and, if asked, the
+    (B, 1, Hb / 4, Wb / 4) occupancy logits (None without an occupancy head)."""
 
     def __init__(self, config: ModelConfig) -> None:
         super().__init__()
@@ -105,18 +128,26 @@ class PerceptionBranch(nn.Module):
         self.fusions = nn.ModuleList(FusionTransformer(w, config) for w in config.widths[self.first_fused_stage:])
         self.image_projection = nn.Linear(config.widths[-1], config.feature_dim)
         self.lidar_projection = nn.Linear(config.widths[-1], config.feature_dim)
+        self.occupancy_head = OccupancyHead(config) if config.occupancy_weight > 0 else None
         self.speed_scale_mps = config.speed_scale_mps
         self.register_buffer("mean", torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1), persistent=False)
         self.register_buffer("std", torch.tensor(IMAGENET_STD).view(1, 3, 1, 1), persistent=False)
 
-    def forward(self, image: torch.Tensor, bev: torch.Tensor, speed_mps: torch.Tensor | None) -> torch.Tensor:
+    def forward(self, image: torch.Tensor, bev: torch.Tensor, speed_mps: torch.Tensor | None,
+                with_occupancy: bool = False) -> tuple[torch.Tensor, torch.Tensor | None]:
+        if with_occupancy and self.occupancy_head is None:
+            raise ValueError("this model has no occupancy head (occupancy_weight is 0)")
         speed = None if speed_mps is None else speed_mps / self.speed_scale_mps
         x_image = self.image_encoder.stem((image - self.mean) / self.std)
         x_lidar = self.lidar_encoder.stem(bev)
+        lidar_skip = x_lidar
         for index, (image_stage, lidar_stage) in enumerate(zip(self.image_encoder.stages, self.lidar_encoder.stages)):
             x_image, x_lidar = image_stage(x_image), lidar_stage(x_lidar)
             if index >= self.first_fused_stage:
                 x_image, x_lidar = self.fusions[index - self.first_fused_stage](x_image, x_lidar, speed)
+            if index == OccupancyHead.SKIP_STAGE:
+                lidar_skip = x_lidar
         image_feature = self.image_projection(x_image.mean(dim=(2, 3)))
         lidar_feature = self.lidar_projection(x_lidar.mean(dim=(2, 3)))
-        return image_feature + lidar_feature
+        occupancy = self.occupancy_head(x_lidar, lidar_skip) if with_occupancy else None
+        return image_feature + lidar_feature, occupancy

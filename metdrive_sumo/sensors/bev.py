@@ -5,6 +5,9 @@ farthest forward (x = forward_m), the last row is nearest (x = -back_m); column 
 (y = +half_width_m), the last column the rightmost. Channels: 0 = points at or below
 split_z_m (ground), 1 = points above it (obstacles), 2 (optional) = the target-point disc.
 Each cell counts points, capped at max_count and divided by it, so values lie in [0, 1].
+
+:func:`box_occupancy` rasterizes actor boxes onto the same extent, ``OCCUPANCY_DOWNSAMPLE`` times
+coarser: the ground truth of TransFuser-style auxiliary BEV supervision of the LiDAR branch.
 """
 
 from __future__ import annotations
@@ -13,6 +16,9 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+
+OCCUPANCY_DOWNSAMPLE = 4  # occupancy cells per BEV pixel side (lite: 128 px at 4 px/m -> 32 cells of 1 m)
+_SUBPIXEL_BITS = 4  # fillPoly's fixed-point precision
 
 
 @dataclass(frozen=True)
@@ -71,3 +77,30 @@ def lidar_to_bev(points: np.ndarray, config: BevConfig, target_xy_m: np.ndarray 
         row, col = config.pixel(target)[0]
         cv2.circle(bev[2], (int(col), int(row)), config.target_radius_px, 1.0, thickness=-1)
     return bev
+
+
+def box_occupancy(boxes: np.ndarray, config: BevConfig) -> np.ndarray:
+    """(rows, cols) uint8 grid, 1 where a sensor-frame box (A, 5: x_m, y_m, heading_rad, length_m, width_m)
+    covers a cell; the BEV's extent and orientation, ``OCCUPANCY_DOWNSAMPLE`` times coarser."""
+    _, rows, cols = config.shape
+    grid = np.zeros((rows // OCCUPANCY_DOWNSAMPLE, cols // OCCUPANCY_DOWNSAMPLE), np.uint8)
+    boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 5)
+    if len(boxes) == 0:
+        return grid
+    x, y, heading, half_length, half_width = boxes.T[0], boxes.T[1], boxes.T[2], boxes.T[3] / 2, boxes.T[4] / 2
+    c, s = np.cos(heading), np.sin(heading)
+    corner_x = np.stack([half_length, half_length, -half_length, -half_length], axis=1)
+    corner_y = np.stack([half_width, -half_width, -half_width, half_width], axis=1)
+    xs = x[:, None] + corner_x * c[:, None] - corner_y * s[:, None]
+    ys = y[:, None] + corner_x * s[:, None] + corner_y * c[:, None]
+    cells_per_m = config.pixels_per_m / OCCUPANCY_DOWNSAMPLE
+    col = (config.half_width_m - ys) * cells_per_m  # continuous cell coordinates; cell centres at k + 0.5
+    row = (config.forward_m - xs) * cells_per_m
+    near = (np.max(row, axis=1) > 0) & (np.min(row, axis=1) < grid.shape[0]) \
+        & (np.max(col, axis=1) > 0) & (np.min(col, axis=1) < grid.shape[1])
+    if not near.any():
+        return grid
+    scale = 1 << _SUBPIXEL_BITS
+    polygons = np.rint(np.stack([col[near] - 0.5, row[near] - 0.5], axis=2) * scale).astype(np.int32)
+    cv2.fillPoly(grid, list(polygons), 1, lineType=cv2.LINE_8, shift=_SUBPIXEL_BITS)
+    return grid
