@@ -17,6 +17,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from metdrive_sumo.sensors.bev import OCCUPANCY_DOWNSAMPLE
+
 from .config import ModelConfig
 
 IMAGENET_MEAN = (0.485, 0.456, 0.406)
@@ -108,7 +110,7 @@ class OccupancyHead(nn.Module):
         skip = config.widths[self.SKIP_STAGE]
         self.reduce = nn.Conv2d(config.widths[-1], skip, 1)
         self.refine = nn.Sequential(nn.Conv2d(2 * skip, skip, 3, padding=1), nn.ReLU(inplace=True), nn.Conv2d(skip, 1, 1))
-        self.out_hw = (config.bev_hw[0] // 4, config.bev_hw[1] // 4)  # sensors.bev.OCCUPANCY_DOWNSAMPLE
+        self.out_hw = (config.bev_hw[0] // OCCUPANCY_DOWNSAMPLE, config.bev_hw[1] // OCCUPANCY_DOWNSAMPLE)
 
     def forward(self, deep: torch.Tensor, skip: torch.Tensor) -> torch.Tensor:
         x = F.interpolate(self.reduce(deep), size=skip.shape[2:], mode="bilinear", align_corners=False)
