@@ -108,6 +108,9 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--occupancy-weight", type=float, default=0.0, metavar="W",
                        help="train an auxiliary BEV occupancy head on the LiDAR branch with this loss weight "
                             "(TransFuser's auxiliary task; default 0: no head)")
+    train.add_argument("--light-weight", type=float, default=0.0, metavar="W",
+                       help="train an auxiliary head telling a light to stop for ahead, with this loss weight "
+                            "(default 0: no head)")
     train.add_argument("--history-dropout", type=float, default=0.0, metavar="P",
                        help="zero the history's steer and throttle in this share of the training samples "
                             "(against copying past controls; default 0)")
@@ -127,6 +130,7 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
     pipeline.add_argument("--eventful-weight", type=float, default=0.0, metavar="W", help="as `train --eventful-weight`")
     pipeline.add_argument("--occupancy-weight", type=float, default=0.0, metavar="W", help="as `train --occupancy-weight`")
+    pipeline.add_argument("--light-weight", type=float, default=0.0, metavar="W", help="as `train --light-weight`")
     pipeline.add_argument("--history-dropout", type=float, default=0.0, metavar="P", help="as `train --history-dropout`")
     pipeline.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                           help="as `train --history-controls`")
@@ -303,11 +307,12 @@ def _nets(args: argparse.Namespace) -> None:
 def _train(args: argparse.Namespace) -> None:
     from metdrive_sumo.training.train import TrainSettings, train_folder
 
+    aux_weights = {"occupancy_weight": args.occupancy_weight, "light_weight": args.light_weight}
     settings = TrainSettings(preset=args.preset, variant=args.model, epochs=args.epochs, batch_size=args.batch_size,
                              lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
                              init_from=str(args.init) if args.init else "", eventful_weight=args.eventful_weight,
                              history_dropout=args.history_dropout,
-                             model_overrides={"occupancy_weight": args.occupancy_weight} if args.occupancy_weight else {})
+                             model_overrides={key: weight for key, weight in aux_weights.items() if weight})
     result = train_folder(args.data, args.out, settings, history_controls=args.history_controls, resume=args.resume,
                           threads=args.threads)
     last = result.history[-1] if result.history else {}
@@ -337,7 +342,7 @@ def _pipeline(args: argparse.Namespace) -> None:
                                   batch_size=32, lr=lr, val_fraction=0.1, seed=args.seed, threads=args.threads,
                                   resume=False, init=init, eventful_weight=args.eventful_weight,
                                   history_dropout=args.history_dropout, history_controls=args.history_controls,
-                                  occupancy_weight=args.occupancy_weight))
+                                  occupancy_weight=args.occupancy_weight, light_weight=args.light_weight))
         return out / "best.pt"
 
     collect_into_episodes(args.seed, None)

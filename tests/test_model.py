@@ -42,8 +42,9 @@ def test_every_variant_builds_runs_and_has_its_losses(variant: str) -> None:
     output = model.eval()(batch)
     assert set(output) == {"waypoints"} and output["waypoints"].shape == (2, 4, 2)
     losses = model.train().loss(batch)
-    assert set(losses) == {"loss", "l1", "tg", "occupancy"} and all(torch.isfinite(v) for v in losses.values())
-    assert losses["occupancy"] == 0 and model.perception.occupancy_head is None  # off unless asked
+    assert set(losses) == {"loss", "l1", "tg", "occupancy", "light"} and all(torch.isfinite(v) for v in losses.values())
+    assert losses["occupancy"] == losses["light"] == 0  # no auxiliary heads unless asked
+    assert model.perception.occupancy_head is None and model.perception.light_head is None
     assert (losses["tg"] > 0) == model.config.uses_tg_loss
     if model.config.has_temporal_branch:
         partials = model(batch, with_partials=True)
@@ -73,23 +74,28 @@ def test_every_parameter_of_both_branches_gets_a_gradient() -> None:
     assert any(n.startswith("perception.fusions.") for n, _ in model.named_parameters())
 
 
-def test_occupancy_head_trains_the_lidar_branch_and_leaves_the_driving_output_alone() -> None:
+def test_auxiliary_heads_train_the_perception_branch_and_leave_the_driving_output_alone() -> None:
     torch.manual_seed(0)
-    model = build_model("lite", "metdrive", occupancy_weight=1.0, **SMALL)
+    model = build_model("lite", "metdrive", occupancy_weight=1.0, light_weight=0.5, **SMALL)
     batch = make_batch(model.config, 2)
     batch["occupancy"] = (torch.rand(2, 1, 16, 16, generator=torch.Generator().manual_seed(1)) > 0.9).float()
+    batch["light_hazard"] = torch.tensor([0.0, 1.0])
     with torch.no_grad():
-        plain, with_occupancy = model.eval()(batch), model(batch, with_occupancy=True)
-    assert with_occupancy["occupancy_logits"].shape == (2, 1, 16, 16)  # the 64x64 BEV's extent, 4x coarser
-    torch.testing.assert_close(plain["waypoints"], with_occupancy["waypoints"])
+        plain, with_aux = model.eval()(batch), model(batch, with_aux=True)
+    assert with_aux["occupancy_logits"].shape == (2, 1, 16, 16)  # the 64x64 BEV's extent, 4x coarser
+    assert with_aux["light_logits"].shape == (2,)
+    torch.testing.assert_close(plain["waypoints"], with_aux["waypoints"])
     losses = model.train().loss(batch)
-    assert losses["occupancy"] > 0
-    torch.testing.assert_close(losses["loss"], losses["l1"] + losses["tg"] + losses["occupancy"])
-    losses["occupancy"].backward()
+    assert losses["occupancy"] > 0 and losses["light"] > 0
+    torch.testing.assert_close(losses["loss"], losses["l1"] + losses["tg"] + losses["occupancy"] + 0.5 * losses["light"])
+    losses["occupancy"].backward(retain_graph=True)
     assert model.perception.lidar_encoder.stem[0].weight.grad.abs().sum() > 0
     assert model.perception.fusions[-1].position.grad.abs().sum() > 0  # through the fusion too
-    with pytest.raises(ValueError, match="no occupancy head"):
-        build_model("lite", "metdrive", **SMALL)(batch, with_occupancy=True)
+    model.zero_grad()
+    losses["light"].backward()
+    assert model.perception.image_encoder.stem[0].weight.grad.abs().sum() > 0  # the camera sees the lights
+    with pytest.raises(ValueError, match="no auxiliary heads"):
+        build_model("lite", "metdrive", **SMALL)(batch, with_aux=True)
 
 
 def test_tg_loss_zero_when_halves_agree_and_positive_otherwise() -> None:

@@ -13,7 +13,7 @@ from torch.utils.data import Subset
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.agents.metdrive import MetDriveAgent
 from metdrive_sumo.data.episode import read_episode
-from metdrive_sumo.data.features import COLUMNS, to_ego_frame
+from metdrive_sumo.data.features import COLUMNS, light_hazards, to_ego_frame
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, model_config, save_checkpoint
@@ -151,6 +151,19 @@ def test_occupancy_labels_mark_the_recorded_actors(recorded, data) -> None:
     assert checked > 20
     sample_frame = int(data.samples.frames[100])
     assert torch.equal(data.samples[100]["occupancy"][0], torch.from_numpy(episode.occupancy(sample_frame)).float())
+
+
+def test_light_hazard_labels_mark_lights_to_stop_for_just_ahead(recorded, data) -> None:
+    cases = [("r", 10.0, 8.0, True), ("r", 25.0, 8.0, False), ("r", -2.0, 3.0, False), ("u", 1.0, 0.0, True),
+             ("G", 5.0, 5.0, False), ("y", 15.0, 8.0, True), ("y", 3.0, 8.0, False), ("", np.nan, 5.0, False)]
+    states = np.zeros((len(cases), len(COLUMNS)))
+    states[:, COLUMNS["speed_mps"]] = [speed for _, _, speed, _ in cases]
+    hazard = light_hazards(states, tuple(c[0] for c in cases), np.array([c[1] for c in cases]))
+    assert hazard.tolist() == [expected for *_, expected in cases]  # a yellow only if stoppable at 3.5 m/s²
+    episodes = [read_episode(path) for path in sorted(recorded[0].glob("*.mcap"))]
+    labels = np.concatenate([light_hazards(e.states, e.light_states, e.light_distances_m) for e in episodes])
+    rows = range(0, len(data.samples), 7)
+    assert [data.samples[i]["light_hazard"].item() for i in rows] == [float(labels[data.samples.frames[i]]) for i in rows]
 
 
 def test_training_samples_follow_the_contract(data) -> None:

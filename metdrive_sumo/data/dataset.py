@@ -12,6 +12,7 @@ episodes.npy                     (E + 1,) int64 first frame of each episode, the
 camera.bin, camera_index.npy     the recorded JPEG bytes back to back, (N + 1,) int64 byte offsets
 bev.bin, bev_index.npy           zstd-compressed (C, H, W) uint8 BEV counts, (N + 1,) offsets
 occupancy.npy                    (N, H / 4, W / 4) uint8 ground-truth actor occupancy (Episode.occupancy)
+light_hazard.npy                 (N,) bool: a light the ego must stop for ahead (features.light_hazards)
 ================================ ==================================================================
 
 Every array is memory-mapped, so opening is instant and random access costs one JPEG decode
@@ -41,9 +42,9 @@ import zstandard
 from metdrive_sumo.control.pid import ControllerConfig
 from metdrive_sumo.data.episode import decode_jpeg_rgb, read_episode
 from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, controller_controls, future_waypoints,
-                                         history_features, smooth_controls, target_point_ego)
+                                         history_features, light_hazards, smooth_controls, target_point_ego)
 
-CACHE_FORMAT = 2
+CACHE_FORMAT = 3
 CACHE_DIR = "cache"
 
 
@@ -110,7 +111,7 @@ def build_cache(folder: str | Path, force: bool = False) -> dict[str, Any]:
 
 def _write_cache(staging: Path, files: list[Path]) -> dict[str, Any]:
     compressor = zstandard.ZstdCompressor(level=3)
-    states, perturbed, occupancy, starts, episodes = [], [], [], [0], []
+    states, perturbed, occupancy, hazards, starts, episodes = [], [], [], [], [0], []
     camera_offsets, bev_offsets = [0], [0]
     rig = policy_hz = image_shape = None
     with (staging / "camera.bin").open("wb") as camera_out, (staging / "bev.bin").open("wb") as bev_out:
@@ -132,6 +133,7 @@ def _write_cache(staging: Path, files: list[Path]) -> dict[str, Any]:
                 occupancy.append(episode.occupancy(i))
             states.append(episode.states)
             perturbed.append(episode.perturbed)
+            hazards.append(light_hazards(episode.states, episode.light_states, episode.light_distances_m))
             starts.append(starts[-1] + len(episode))
             episodes.append({"file": path.name, **stat, "sha256": file_sha256(path), "first_frame": starts[-2],
                              "frames": len(episode), "town": episode.info.town, "seed": episode.info.seed,
@@ -140,6 +142,7 @@ def _write_cache(staging: Path, files: list[Path]) -> dict[str, Any]:
     np.save(staging / "states.npy", np.concatenate(states))
     np.save(staging / "perturbed.npy", np.concatenate(perturbed))
     np.save(staging / "occupancy.npy", np.stack(occupancy))
+    np.save(staging / "light_hazard.npy", np.concatenate(hazards))
     np.save(staging / "episodes.npy", np.array(starts, dtype=np.int64))
     np.save(staging / "camera_index.npy", np.array(camera_offsets, dtype=np.int64))
     np.save(staging / "bev_index.npy", np.array(bev_offsets, dtype=np.int64))
@@ -161,7 +164,8 @@ class EpisodeDataset(torch.utils.data.Dataset):
     A sample is a dict of float32 tensors: ``image`` (3, H, W) in [0, 1], ``bev`` (C, H, W),
     ``history`` (history_len, 5) from features.history_features, ``target_point`` (2,) and
     ``waypoints`` (num_waypoints, 2) in the ego frame (x forward, y left, metres), ``speed_mps`` () and
-    ``occupancy`` (1, H / 4, W / 4) in {0, 1}, the other actors on the BEV's extent.
+    ``occupancy`` (1, H / 4, W / 4) in {0, 1}, the other actors on the BEV's extent, and
+    ``light_hazard`` () in {0, 1}, a light to stop for ahead.
     ``control_smoothing_rows`` > 1 averages the history's controls (features.smooth_controls).
     ``history_controls``: "recorded" keeps the controls the recording applied; "controller" replaces them
     by TransFuser's controller following the recorded path (features.controller_controls), which is
@@ -224,6 +228,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
                 "bev_index": np.load(self.cache / "bev_index.npy"),
                 "unzstd": zstandard.ZstdDecompressor(),
                 "occupancy": np.load(self.cache / "occupancy.npy", mmap_mode="r"),
+                "light_hazard": np.load(self.cache / "light_hazard.npy"),
             }
         return self._files
 
@@ -249,6 +254,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
             "waypoints": torch.from_numpy(future_waypoints(states, row, self.num_waypoints, self.waypoint_stride)),
             "speed_mps": torch.tensor(states[row, COLUMNS["speed_mps"]], dtype=torch.float32),
             "occupancy": torch.from_numpy(files["occupancy"][frame][None].astype(np.float32)),
+            "light_hazard": torch.tensor(float(files["light_hazard"][frame])),
         }
 
 

@@ -116,6 +116,7 @@ class Episode:
     controls: np.ndarray  # (N, 3) steer, throttle, brake chosen on each frame; NaN where none was written
     perturbed: np.ndarray  # (N,) bool: the executed control of this frame was perturbed
     light_states: tuple[str, ...]  # (N,) SUMO letter of the governing light, "" if none
+    light_distances_m: np.ndarray  # (N,) along the route to its stop line, NaN if none
     camera_jpeg: tuple[bytes, ...]  # (N,)
     lidar_xyzi: tuple[np.ndarray, ...]  # (N,) arrays (P, 4) float32 in the LiDAR frame
     actor_boxes: tuple[np.ndarray, ...]  # (N,) arrays (A, 5): x_m, y_m, heading_rad, length_m, width_m (no ego)
@@ -183,6 +184,8 @@ def _read(path: Path, stream: BinaryIO) -> Episode:
         controls=np.array([[c["steer"], c["throttle"], c["brake"]] for c in chosen], dtype=np.float64),
         perturbed=np.array([c["perturbed"] for c in chosen], dtype=bool),
         light_states=tuple(light[t]["state"] or "" for t in times),
+        light_distances_m=np.array([np.nan if light[t]["distance_m"] is None else light[t]["distance_m"]
+                                    for t in times], dtype=np.float64),
         camera_jpeg=tuple(by_topic[CAMERA][t].data for t in times),
         lidar_xyzi=tuple(np.frombuffer(by_topic[LIDAR][t].data, np.float32).reshape(-1, 4) for t in times),
         actor_boxes=tuple(_actor_boxes(by_topic[SCENE][t]) for t in times),

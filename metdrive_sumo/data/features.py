@@ -142,3 +142,19 @@ def next_target(route: Route, route_index: int) -> tuple[np.ndarray, int]:
     ahead = np.flatnonzero(route.target_point_index >= route_index + 4)
     k = int(ahead[0]) if len(ahead) else len(route.target_xy_m) - 1
     return route.target_xy_m[k], int(route.target_commands[k])
+
+
+LIGHT_HAZARD_RANGE_M = 20.0  # a red light's stop line closer than this along the route is a hazard
+LIGHT_HAZARD_YELLOW_DECEL_MPS2 = 3.5  # a yellow is one only if stopping needs no harder braking (as the expert)
+
+
+def light_hazards(states: np.ndarray, light_states: tuple[str, ...], light_distances_m: np.ndarray) -> np.ndarray:
+    """(N,) bool label of the auxiliary light head: the governing light is red, or yellow and stoppable
+    at ``LIGHT_HAZARD_YELLOW_DECEL_MPS2``, and its stop line lies 0 to ``LIGHT_HAZARD_RANGE_M`` ahead."""
+    distance_m = np.nan_to_num(np.asarray(light_distances_m, dtype=np.float64), nan=-1.0)
+    letter = np.array([s[:1] for s in light_states])
+    red = np.isin(letter, list("rRu"))
+    speed_mps = states[:, COLUMNS["speed_mps"]]
+    stoppable = speed_mps**2 / (2 * np.maximum(distance_m, 0.1)) <= LIGHT_HAZARD_YELLOW_DECEL_MPS2
+    yellow = np.isin(letter, list("yY")) & stoppable
+    return (red | yellow) & (distance_m >= 0.0) & (distance_m <= LIGHT_HAZARD_RANGE_M)

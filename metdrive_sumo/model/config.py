@@ -77,6 +77,7 @@ class ModelConfig:
     tg_detach_full: bool = True  # the full-span prediction is the TG target (stop-gradient)
     occupancy_weight: float = 0.0  # weight of the auxiliary BEV occupancy loss; 0: no occupancy head
     occupancy_pos_weight: float = 5.0  # BCE weight of occupied cells (a few percent of the grid)
+    light_weight: float = 0.0  # weight of the auxiliary light-hazard BCE; 0: no light head
 
     def __post_init__(self) -> None:
         for name in ("image_hw", "bev_hw", "widths", "image_depths", "lidar_depths",
@@ -97,8 +98,9 @@ class ModelConfig:
         if bad_heads or self.d_model % self.temporal_heads or self.d_model % 2:
             raise ValueError("fusion_heads must divide the fused stage widths, temporal_heads must divide "
                              "d_model, and d_model must be even")
-        if self.occupancy_weight < 0 or self.occupancy_pos_weight <= 0 or stages < 2:
-            raise ValueError("need occupancy_weight >= 0, occupancy_pos_weight > 0 and at least 2 stages")
+        if self.occupancy_weight < 0 or self.light_weight < 0 or self.occupancy_pos_weight <= 0 or stages < 2:
+            raise ValueError("need occupancy_weight >= 0, light_weight >= 0, occupancy_pos_weight > 0 "
+                             "and at least 2 stages")
         if not self.join_sizes or self.join_sizes[-1] != self.gru_hidden:
             raise ValueError("join_sizes must end with gru_hidden (the GRU's initial hidden state)")
 

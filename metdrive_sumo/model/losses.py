@@ -30,7 +30,8 @@ so the temporal branch must carry consistent information in both halves of the h
 the stop-gradient the TG term would also drag the full prediction toward the weaker partial ones.
 
 Total loss = L1(ŷ, ground truth) + λ · L_TG (λ = ``ModelConfig.tg_weight``), plus, with an
-occupancy head, ``occupancy_weight`` · the auxiliary BEV occupancy BCE (:func:`occupancy_loss`).
+occupancy head, ``occupancy_weight`` · the auxiliary BEV occupancy BCE (:func:`occupancy_loss`) and,
+with a light head, ``light_weight`` · the light-hazard BCE (:func:`light_loss`).
 """
 
 from __future__ import annotations
@@ -58,3 +59,8 @@ def occupancy_loss(logits: torch.Tensor, target: torch.Tensor, pos_weight: float
     """Binary cross-entropy of (B, 1, h, w) occupancy logits against a {0, 1} grid, occupied cells
     weighted ``pos_weight`` (they are a few percent of the grid), averaged over all cells."""
     return F.binary_cross_entropy_with_logits(logits, target, pos_weight=torch.tensor(pos_weight))
+
+
+def light_loss(logits: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Binary cross-entropy of (B,) light-hazard logits against {0, 1} labels."""
+    return F.binary_cross_entropy_with_logits(logits, target)

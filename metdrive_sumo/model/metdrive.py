@@ -11,8 +11,9 @@ Output: ``waypoints`` (B, K, 2) ego frame metres, ``waypoint_dt_s`` apart as tra
 the first 0.5 s ahead). With ``with_partials=True`` also ``waypoints_recent`` and
 ``waypoints_past``, decoded from the temporal features masked to the recent / past half of the
 history (see :mod:`.losses`). The three decodes run as one batch of 3B. With
-``with_occupancy=True`` (a model with ``occupancy_weight`` > 0) also ``occupancy_logits``
-(B, 1, Hb / 4, Wb / 4), the auxiliary BEV occupancy of the other actors.
+``with_aux=True`` also the outputs of the auxiliary heads the model has: ``occupancy_logits``
+(B, 1, Hb / 4, Wb / 4), the BEV occupancy of the other actors (``occupancy_weight`` > 0), and
+``light_logits`` (B,), a light the ego must stop for ahead (``light_weight`` > 0).
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from torch import nn
 
 from .config import ModelConfig
 from .decoder import WaypointDecoder
-from .losses import occupancy_loss, temporal_guidance_loss, waypoint_l1_loss
+from .losses import light_loss, occupancy_loss, temporal_guidance_loss, waypoint_l1_loss
 from .perception import PerceptionBranch
 from .temporal import HISTORY_FEATURES, WINDOWS, TemporalBranch, window_keep_mask
 
@@ -43,11 +44,10 @@ class METDrive(nn.Module):
         self.decoder = WaypointDecoder(fused_dim, config.join_sizes, config.gru_hidden, config.num_waypoints)
 
     def forward(self, inputs: Mapping[str, torch.Tensor], with_partials: bool = False,
-                with_occupancy: bool = False) -> dict[str, torch.Tensor]:
+                with_aux: bool = False) -> dict[str, torch.Tensor]:
         self.check_inputs(inputs)
         speed = inputs["speed_mps"] if self.config.use_speed else None
-        geometric, occupancy = self.perception(inputs["image"], inputs["bev"], speed, with_occupancy)
-        output = {} if occupancy is None else {"occupancy_logits": occupancy}
+        geometric, output = self.perception(inputs["image"], inputs["bev"], speed, with_aux)
         target_point = inputs["target_point"]
         if self.temporal is None:
             if with_partials:
@@ -66,20 +66,32 @@ class METDrive(nn.Module):
 
     def loss(self, batch: Mapping[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         """``batch`` = model inputs + ground-truth ``waypoints`` (B, K, 2) (+ ``occupancy`` (B, 1, h, w)
-        with an occupancy head) -> {loss, l1, tg, occupancy} scalars."""
+        and ``light_hazard`` (B,) for the auxiliary heads) -> {loss, l1, tg, occupancy, light} scalars."""
         c = self.config
-        with_occupancy = c.occupancy_weight > 0
-        output = self(batch, with_partials=c.uses_tg_loss, with_occupancy=with_occupancy)
+        output = self(batch, with_partials=c.uses_tg_loss, with_aux=self.has_aux_heads)
         l1 = waypoint_l1_loss(output["waypoints"], batch["waypoints"])
         tg = torch.zeros_like(l1)
         if c.uses_tg_loss:
             tg = temporal_guidance_loss(output["waypoints"], output["waypoints_recent"], output["waypoints_past"],
                                         c.tg_alpha, c.tg_beta, c.tg_detach_full)
-        occupancy = torch.zeros_like(l1)
-        if with_occupancy:
-            occupancy = occupancy_loss(output["occupancy_logits"], batch["occupancy"], c.occupancy_pos_weight)
-        return {"loss": l1 + c.tg_weight * tg + c.occupancy_weight * occupancy, "l1": l1, "tg": tg,
-                "occupancy": occupancy}
+        aux = self.aux_losses(output, batch)
+        total = l1 + c.tg_weight * tg + c.occupancy_weight * aux["occupancy"] + c.light_weight * aux["light"]
+        return {"loss": total, "l1": l1, "tg": tg, **aux}
+
+    @property
+    def has_aux_heads(self) -> bool:
+        return self.config.occupancy_weight > 0 or self.config.light_weight > 0
+
+    def aux_losses(self, output: Mapping[str, torch.Tensor], batch: Mapping[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+        """{occupancy, light} BCE losses of the auxiliary heads' outputs (zero for a head the model lacks)."""
+        zero = output["waypoints"].new_zeros(())
+        losses = {"occupancy": zero, "light": zero}
+        if "occupancy_logits" in output:
+            losses["occupancy"] = occupancy_loss(output["occupancy_logits"], batch["occupancy"],
+                                                 self.config.occupancy_pos_weight)
+        if "light_logits" in output:
+            losses["light"] = light_loss(output["light_logits"], batch["light_hazard"])
+        return losses
 
     def input_shapes(self) -> dict[str, tuple[int | None, ...]]:
         """The inputs this network reads and their shapes (None: the batch)."""

@@ -9,6 +9,8 @@ that is the geometric feature F_g.
 With ``occupancy_weight`` > 0 an :class:`OccupancyHead` decodes the fused LiDAR map into a BEV
 occupancy of the other actors, trained against the ground truth (TransFuser's auxiliary BEV task,
 one class): it makes the LiDAR branch and the fusion carry where the other road users are.
+With ``light_weight`` > 0 a :class:`LightHead` classifies F_g: must the ego stop for a light ahead
+(features.light_hazard; InterFuser's traffic-light output). Both feed the agent's safety rules.
 """
 
 from __future__ import annotations
@@ -118,9 +120,21 @@ class OccupancyHead(nn.Module):
         return F.interpolate(x, size=self.out_hw, mode="bilinear", align_corners=False)
 
 
+class LightHead(nn.Module):
+    """F_g (B, feature_dim) -> (B,) logit that a red (or stoppable yellow) light lies just ahead."""
+
+    def __init__(self, config: ModelConfig) -> None:
+        super().__init__()
+        self.mlp = nn.Sequential(nn.Linear(config.feature_dim, 64), nn.ReLU(inplace=True), nn.Linear(64, 1))
+
+    def forward(self, geometric: torch.Tensor) -> torch.Tensor:
+        return self.mlp(geometric)[:, 0]
+
+
 class PerceptionBranch(nn.Module):
     """Image (B, 3, H, W) in [0, 1] + BEV (B, C, Hb, Wb) -> F_g (B, feature_dim) and, if asked, the
-    (B, 1, Hb / 4, Wb / 4) occupancy logits (None without an occupancy head)."""
+    auxiliary outputs of the heads it has: ``occupancy_logits`` (B, 1, Hb / 4, Wb / 4) and
+    ``light_logits`` (B,)."""
 
     def __init__(self, config: ModelConfig) -> None:
         super().__init__()
@@ -131,14 +145,15 @@ class PerceptionBranch(nn.Module):
         self.image_projection = nn.Linear(config.widths[-1], config.feature_dim)
         self.lidar_projection = nn.Linear(config.widths[-1], config.feature_dim)
         self.occupancy_head = OccupancyHead(config) if config.occupancy_weight > 0 else None
+        self.light_head = LightHead(config) if config.light_weight > 0 else None
         self.speed_scale_mps = config.speed_scale_mps
         self.register_buffer("mean", torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1), persistent=False)
         self.register_buffer("std", torch.tensor(IMAGENET_STD).view(1, 3, 1, 1), persistent=False)
 
     def forward(self, image: torch.Tensor, bev: torch.Tensor, speed_mps: torch.Tensor | None,
-                with_occupancy: bool = False) -> tuple[torch.Tensor, torch.Tensor | None]:
-        if with_occupancy and self.occupancy_head is None:
-            raise ValueError("this model has no occupancy head (occupancy_weight is 0)")
+                with_aux: bool = False) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        if with_aux and self.occupancy_head is None and self.light_head is None:
+            raise ValueError("this model has no auxiliary heads (occupancy_weight and light_weight are 0)")
         speed = None if speed_mps is None else speed_mps / self.speed_scale_mps
         x_image = self.image_encoder.stem((image - self.mean) / self.std)
         x_lidar = self.lidar_encoder.stem(bev)
@@ -151,5 +166,10 @@ class PerceptionBranch(nn.Module):
                 lidar_skip = x_lidar
         image_feature = self.image_projection(x_image.mean(dim=(2, 3)))
         lidar_feature = self.lidar_projection(x_lidar.mean(dim=(2, 3)))
-        occupancy = self.occupancy_head(x_lidar, lidar_skip) if with_occupancy else None
-        return image_feature + lidar_feature, occupancy
+        geometric = image_feature + lidar_feature
+        aux = {}
+        if with_aux and self.occupancy_head is not None:
+            aux["occupancy_logits"] = self.occupancy_head(x_lidar, lidar_skip)
+        if with_aux and self.light_head is not None:
+            aux["light_logits"] = self.light_head(geometric)
+        return geometric, aux

@@ -3,7 +3,8 @@
 A sample is a dict of arrays or tensors (as ``metdrive_sumo.data.dataset`` yields them):
 ``image`` (3, H, W) float32 in [0, 1], ``bev`` (C, H, W) float32, ``history`` (n, 5),
 ``target_point`` (2,) ego frame metres, ``waypoints`` (K, 2) ego frame metres (the labels),
-``speed_mps`` a scalar and ``occupancy`` (1, h, w) the auxiliary BEV label. Other keys are ignored.
+``speed_mps`` a scalar, ``occupancy`` (1, h, w) and ``light_hazard`` a scalar (the auxiliary labels).
+Other keys are ignored.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfig
 from metdrive_sumo.training.spec import InputSpec, sensor_preset_of
 
-SAMPLE_KEYS = ("image", "bev", "history", "target_point", "speed_mps", "waypoints", "occupancy")
+SAMPLE_KEYS = ("image", "bev", "history", "target_point", "speed_mps", "waypoints", "occupancy", "light_hazard")
 
 
 @dataclass(frozen=True)

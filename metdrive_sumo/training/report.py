@@ -15,8 +15,8 @@ import matplotlib.pyplot as plt  # noqa: E402  (after choosing the file-only bac
 
 from metdrive_sumo.evaluation.results import write_text_atomic  # noqa: E402
 
-LOG_COLUMNS = ("epoch", "lr", "train_loss", "train_l1", "train_tg", "train_occupancy", "val_l1", "val_tg",
-               "val_occupancy", "val_ade_m", "val_fde_m", "train_samples_per_s", "epoch_s")
+LOG_COLUMNS = ("epoch", "lr", "train_loss", "train_l1", "train_tg", "train_occupancy", "train_light", "val_l1",
+               "val_tg", "val_occupancy", "val_light", "val_ade_m", "val_fde_m", "train_samples_per_s", "epoch_s")
 
 
 def write_log_csv(path: Path, history: list[dict[str, float]]) -> None:
@@ -30,7 +30,7 @@ def write_log_csv(path: Path, history: list[dict[str, float]]) -> None:
 
 
 def write_loss_curve(path: Path, history: list[dict[str, float]], title: str) -> None:
-    """Waypoint L1 (train, validation), TG and occupancy losses if trained, and validation ADE / FDE per epoch."""
+    """Waypoint L1 (train, validation), TG and auxiliary losses if trained, and validation ADE / FDE per epoch."""
     epochs = [row["epoch"] for row in history]
     figure, (losses, errors) = plt.subplots(1, 2, figsize=(10, 4))
     figure.subplots_adjust(left=0.07, right=0.98, bottom=0.13, top=0.85, wspace=0.25)
@@ -38,9 +38,10 @@ def write_loss_curve(path: Path, history: list[dict[str, float]], title: str) ->
     losses.plot(epochs, [row["val_l1"] for row in history], "o-", label="validation L1")
     if any(row["train_tg"] > 0 for row in history):
         losses.plot(epochs, [row["train_tg"] for row in history], "o--", label="train TG")
-    if any(row.get("train_occupancy", 0) > 0 for row in history):
-        losses.plot(epochs, [row["train_occupancy"] for row in history], "o--", label="train occupancy")
-        losses.plot(epochs, [row["val_occupancy"] for row in history], "o:", label="validation occupancy")
+    for aux in ("occupancy", "light"):
+        if any(row.get(f"train_{aux}", 0) > 0 for row in history):
+            losses.plot(epochs, [row[f"train_{aux}"] for row in history], "o--", label=f"train {aux}")
+            losses.plot(epochs, [row[f"val_{aux}"] for row in history], "o:", label=f"validation {aux}")
     losses.set(xlabel="epoch", ylabel="loss (m, m²)", yscale="log", title="losses")
     errors.plot(epochs, [row["val_ade_m"] for row in history], "o-", label="validation ADE")
     errors.plot(epochs, [row["val_fde_m"] for row in history], "o-", label="validation FDE")

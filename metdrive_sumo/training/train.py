@@ -33,7 +33,7 @@ from torch.utils.data import DataLoader, Subset
 from metdrive_sumo.data.features import HISTORY_FEATURES
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 from metdrive_sumo.model.config import ModelConfig
-from metdrive_sumo.model.losses import occupancy_loss, temporal_guidance_loss, waypoint_l1_loss
+from metdrive_sumo.model.losses import temporal_guidance_loss, waypoint_l1_loss
 from metdrive_sumo.model.metdrive import METDrive
 from metdrive_sumo.model.presets import model_config
 from metdrive_sumo.training.data import TrainingData, collate, open_training_data, split_by_episode
@@ -241,7 +241,7 @@ def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Opt
                  scheduler: torch.optim.lr_scheduler.LRScheduler, settings: TrainSettings,
                  on_step: Any) -> dict[str, float]:
     model.train()
-    sums, count = {"train_loss": 0.0, "train_l1": 0.0, "train_tg": 0.0, "train_occupancy": 0.0}, 0
+    sums, count = {"train_loss": 0.0, "train_l1": 0.0, "train_tg": 0.0, "train_occupancy": 0.0, "train_light": 0.0}, 0
     for step, batch in enumerate(loader):
         losses = model.loss(drop_history_controls(batch, settings.history_dropout))
         if not torch.isfinite(losses["loss"]):
@@ -252,7 +252,7 @@ def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Opt
         optimizer.step()
         scheduler.step()
         size = len(batch["waypoints"])
-        for key in ("loss", "l1", "tg", "occupancy"):
+        for key in ("loss", "l1", "tg", "occupancy", "light"):
             sums[f"train_{key}"] += losses[key].item() * size
         count += size
         on_step(f"loss {sums['train_loss'] / count:.3f}")
@@ -261,13 +261,13 @@ def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Opt
 
 @torch.no_grad()
 def evaluate(model: METDrive, loader: DataLoader) -> dict[str, float]:
-    """Validation L1, TG and occupancy losses, ADE and FDE (metres) of the full-span prediction, in eval mode."""
+    """Validation L1, TG and auxiliary losses, ADE and FDE (metres) of the full-span prediction, in eval mode."""
     model.eval()
     config = model.config
-    sums, count = {"val_l1": 0.0, "val_tg": 0.0, "val_occupancy": 0.0, "val_ade_m": 0.0, "val_fde_m": 0.0}, 0
-    with_occupancy = config.occupancy_weight > 0
+    sums = {"val_l1": 0.0, "val_tg": 0.0, "val_occupancy": 0.0, "val_light": 0.0, "val_ade_m": 0.0, "val_fde_m": 0.0}
+    count = 0
     for batch in loader:
-        output = model(batch, with_partials=config.uses_tg_loss, with_occupancy=with_occupancy)
+        output = model(batch, with_partials=config.uses_tg_loss, with_aux=model.has_aux_heads)
         predicted, truth = output["waypoints"], batch["waypoints"]
         error_m = torch.linalg.vector_norm(predicted - truth, dim=-1)  # (B, K)
         size = len(truth)
@@ -275,9 +275,8 @@ def evaluate(model: METDrive, loader: DataLoader) -> dict[str, float]:
         if config.uses_tg_loss:
             sums["val_tg"] += temporal_guidance_loss(predicted, output["waypoints_recent"], output["waypoints_past"],
                                                      config.tg_alpha, config.tg_beta).item() * size
-        if with_occupancy:
-            sums["val_occupancy"] += occupancy_loss(output["occupancy_logits"], batch["occupancy"],
-                                                    config.occupancy_pos_weight).item() * size
+        for key, loss in model.aux_losses(output, batch).items():
+            sums[f"val_{key}"] += loss.item() * size
         sums["val_ade_m"] += error_m.mean(dim=1).sum().item()
         sums["val_fde_m"] += error_m[:, -1].sum().item()
         count += size
