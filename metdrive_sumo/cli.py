@@ -52,6 +52,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--agent", default=DEFAULT_AGENT, choices=AGENTS,
                      help="who drives (default: METDrive with the shipped checkpoint)")
     run.add_argument("--checkpoint", type=Path, help="weights of a learned agent (default: the shipped one)")
+    run.add_argument("--no-safety", dest="safety", action="store_false",
+                     help="a learned agent ignores what its auxiliary heads predict (no safety brake)")
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M",
                      help="length of the random route in metres")
@@ -68,6 +70,8 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--scenario", type=Path, help="a route suite in TOML (scenarios/)")
     evaluate.add_argument("--agent", default=DEFAULT_AGENT, choices=AGENTS)
     evaluate.add_argument("--checkpoint", type=Path, help="weights of a learned agent (default: the shipped one)")
+    evaluate.add_argument("--no-safety", dest="safety", action="store_false",
+                          help="a learned agent ignores what its auxiliary heads predict (no safety brake)")
     evaluate.add_argument("--routes", type=int, default=10, help="routes per net")
     evaluate.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M")
     evaluate.add_argument("--traffic", choices=DENSITIES, default="dense")
@@ -159,7 +163,7 @@ def _run(args: argparse.Namespace) -> None:
 
     job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
                    traffic=args.traffic)
-    agent = make_agent(args.agent, args.checkpoint)
+    agent = make_agent(args.agent, args.checkpoint, args.safety)
     recorder = _recorder(args, agent)  # bad paths fail before the net loads
     context = prepare(job)
     out_path = (args.out or Path("runs") / f"{net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
@@ -222,10 +226,10 @@ def _eval(args: argparse.Namespace) -> None:
         group = lambda job: net_label(job.net)  # noqa: E731
     else:
         raise UsageError("eval needs --nets or --scenario")
-    make_agent(args.agent, args.checkpoint)  # a bad agent or checkpoint fails here, before any worker starts
+    make_agent(args.agent, args.checkpoint, args.safety)  # a bad agent or checkpoint fails here, before any worker starts
     console.print(f"{len(jobs)} routes, agent {args.agent}, {args.workers} workers")
     paths = run_jobs(jobs, args.agent, args.out, args.workers, lambda job, record: _print_record(record), group,
-                     args.checkpoint)
+                     args.checkpoint, args.safety)
     rows = summary_rows(paths)
     table = Table(*SUMMARY_COLUMNS)
     for row in rows:

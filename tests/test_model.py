@@ -219,18 +219,24 @@ def test_bad_checkpoints_raise_checkpoint_error(tmp_path: Path) -> None:
         save_checkpoint(tmp_path / "x.pt", model, model.config, {"path": Path("x")})
 
 
-@pytest.mark.parametrize("variant", ["metdrive", "transfuser"])
-def test_the_frozen_driver_predicts_what_the_network_does(variant: str) -> None:
+@pytest.mark.parametrize("variant, aux", [("metdrive", {}), ("transfuser", {}),
+                                          ("metdrive", {"occupancy_weight": 1.0, "light_weight": 1.0})])
+def test_the_frozen_driver_predicts_what_the_network_does(variant: str, aux: dict[str, float]) -> None:
     from metdrive_sumo.model.inference import FrozenDriver
 
     torch.manual_seed(0)
-    model = build_model("lite", variant).eval()
+    model = build_model("lite", variant, **aux).eval()
     example = make_batch(model.config, 1)
     driver = FrozenDriver(model, example)
     for seed in (1, 2):  # inputs other than the traced ones
         inputs = make_batch(model.config, 1, seed)
         with torch.inference_mode():
-            expected = model(inputs)["waypoints"]
-        assert torch.allclose(driver(inputs), expected, atol=1e-5)
+            expected = model(inputs, with_aux=bool(aux))
+        outputs = driver(inputs)
+        assert set(outputs) == ({"waypoints", "occupancy", "light"} if aux else {"waypoints"})
+        assert torch.allclose(outputs["waypoints"], expected["waypoints"], atol=1e-5)
+        if aux:  # probabilities, not logits
+            assert torch.allclose(outputs["occupancy"], torch.sigmoid(expected["occupancy_logits"]), atol=1e-5)
+            assert torch.allclose(outputs["light"], torch.sigmoid(expected["light_logits"]), atol=1e-5)
     with pytest.raises(ValueError, match="traced"):
         driver(make_batch(model.config, 2))

@@ -105,3 +105,17 @@ def test_moving_resets_stopped_timer() -> None:
     waypoints_to_control(straight(3.0), 3.0, state)
     assert state.stopped_s == 0.0
     assert not any(r.creeping for r in run_stopped(state, 9.5))
+
+
+def test_must_stop_brakes_except_while_creeping() -> None:
+    state = ControllerState(ControllerConfig(step_dt_s=0.5, stuck_time_s=10.0))
+    stopped = waypoints_to_control(straight(5.0), 5.0, state, must_stop=True)
+    assert stopped.safety_stop and stopped.control.brake == 1.0 and stopped.control.throttle == 0.0
+    assert not waypoints_to_control(straight(5.0), 5.0, state).safety_stop
+    stuck = [waypoints_to_control(straight(5.0), 0.0, state, must_stop=True) for _ in range(21)]
+    assert all(r.safety_stop for r in stuck[:20]) and stuck[-1].creeping  # the creep ends a standoff ...
+    assert not stuck[-1].safety_stop and stuck[-1].control.throttle > 0.0
+    state = ControllerState(ControllerConfig(step_dt_s=0.5, stuck_time_s=10.0))
+    blocked = [waypoints_to_control(straight(5.0), 0.0, state, way_ahead_occupied=True, must_stop=True)
+               for _ in range(21)]
+    assert not any(r.creeping for r in blocked) and blocked[-1].control.brake == 1.0  # ... unless held back

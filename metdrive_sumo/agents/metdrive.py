@@ -11,7 +11,9 @@ Every policy step, from the snapshot alone:
    checkpoint's :class:`InputSpec`);
 4. the network (a frozen TorchScript trace of it, :mod:`metdrive_sumo.model.inference`, built on
    the first step) predicts ego-frame waypoints, and :func:`waypoints_to_control` follows them, with
-   TransFuser++'s LiDAR safety box guarding the creep rule.
+   TransFuser++'s LiDAR safety box guarding the creep rule;
+5. a checkpoint with auxiliary heads also predicts occupancy and a light hazard, and unless the
+   agent was made with ``safety=False`` the rules of :mod:`.safety` brake for them.
 
 A non-finite prediction brakes fully (the controller's rule); the agent counts it in
 ``non_finite_events`` and logs the first of each episode. It never raises for it.
@@ -29,6 +31,7 @@ import numpy as np
 import sumolib
 import torch
 
+from metdrive_sumo.agents.safety import SafetyConfig, corridor_mask, obstacle_in_corridor
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, ControlResult, waypoints_to_control
 from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, history_features, next_target,
                                          smooth_controls, target_point_ego)
@@ -98,11 +101,13 @@ class MetDriveAgent:
     ``threads`` sets torch's process-wide thread count (None leaves it). After each ``act``:
     ``last_waypoints`` is the (K, 2) float32 prediction in the ego frame of that step's snapshot
     (x forward, y left, metres, ``waypoint_dt_s`` apart; NaN if the network produced NaN),
-    ``last_inputs`` the batch of one the network read and ``last_result`` the controller's
-    :class:`ControlResult` (desired speed, creeping, ...).
+    ``last_inputs`` the batch of one the network read, ``last_outputs`` what the network returned
+    (:class:`FrozenDriver`) and ``last_result`` the controller's :class:`ControlResult` (desired
+    speed, creeping, safety stop, ...).
     """
 
-    def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0) -> None:
+    def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0,
+                 safety: bool = True, safety_config: SafetyConfig = SafetyConfig()) -> None:
         self.name = name
         self.checkpoint = Path(checkpoint)
         self.model, self.config, extra = load_checkpoint(self.checkpoint)
@@ -116,11 +121,13 @@ class MetDriveAgent:
         if threads is not None:
             torch.set_num_threads(threads)
         self.seed = seed
+        self.safety, self.safety_config = safety, safety_config
         self._driver: FrozenDriver | None = None  # traced on the first step's inputs
         self._net: sumolib.net.Net | None = None
         self.non_finite_events = 0
         self.last_waypoints: np.ndarray | None = None
         self.last_inputs: dict[str, torch.Tensor] | None = None
+        self.last_outputs: dict[str, torch.Tensor] | None = None
         self.last_result: ControlResult | None = None
 
     def reset(self, net: sumolib.net.Net, route: Route) -> None:
@@ -132,7 +139,7 @@ class MetDriveAgent:
         self._controller = ControllerState(self.controller_config)
         self._rng = np.random.default_rng(self.seed)
         self.non_finite_events = 0
-        self.last_waypoints = self.last_inputs = self.last_result = None
+        self.last_waypoints = self.last_inputs = self.last_outputs = self.last_result = None
 
     def act(self, snapshot: Snapshot) -> Control:
         target_xy_m, command = next_target(self._route, snapshot.route_index)
@@ -141,13 +148,29 @@ class MetDriveAgent:
         inputs = model_inputs(frame, list(self._history), self.config.history_len, self.spec, snapshot.ego.speed_mps)
         if self._driver is None:
             self._driver = FrozenDriver(self.model, inputs)
-        waypoints = self._driver(inputs)[0].numpy()
+        outputs = self._driver(inputs)
+        waypoints = outputs["waypoints"][0].numpy()
         occupied = way_ahead_occupied(frame.lidar_xyzi, self.rig_config.lidar, snapshot.ego)
-        result = waypoints_to_control(waypoints, snapshot.ego.speed_mps, self._controller, occupied)
+        light_stop, obstacle = self._safety_rules(outputs, waypoints, snapshot.ego)
+        result = waypoints_to_control(waypoints, snapshot.ego.speed_mps, self._controller,
+                                      way_ahead_occupied=occupied or light_stop, must_stop=light_stop or obstacle)
         if result.non_finite_waypoints:
             self.non_finite_events += 1
             if self.non_finite_events == 1:
                 log.warning("%s: non-finite waypoints at t=%.1f s: full brake (counted in non_finite_events)",
                             self.name, snapshot.time_s)
-        self.last_waypoints, self.last_inputs, self.last_result = waypoints, inputs, result
+        self.last_waypoints, self.last_inputs, self.last_outputs, self.last_result = waypoints, inputs, outputs, result
         return result.control
+
+    def _safety_rules(self, outputs: dict[str, torch.Tensor], waypoints: np.ndarray, ego: EgoState) -> tuple[bool, bool]:
+        """(a light to stop for, an obstacle in the corridor) as the auxiliary heads predict them."""
+        if not self.safety or not np.isfinite(waypoints).all():
+            return False, False
+        c = self.safety_config
+        light_stop = "light" in outputs and float(outputs["light"][0]) > c.light_threshold
+        obstacle = False
+        if "occupancy" in outputs:
+            corridor = corridor_mask(waypoints, ego.speed_mps, ego.length_m, self.rig_config.lidar,
+                                     self.rig_config.bev, c)
+            obstacle = obstacle_in_corridor(outputs["occupancy"][0, 0].numpy(), corridor, c)
+        return light_stop, obstacle

@@ -19,8 +19,9 @@ def default_checkpoint(name: str) -> Path:
     return CHECKPOINT_DIR / DEFAULT_CHECKPOINTS[name]
 
 
-def make_agent(name: str, checkpoint: str | Path | None = None) -> Agent:
-    """A fresh agent for one episode; learned agents load ``checkpoint`` (default: the shipped one).
+def make_agent(name: str, checkpoint: str | Path | None = None, safety: bool = True) -> Agent:
+    """A fresh agent for one episode; learned agents load ``checkpoint`` (default: the shipped one)
+    and, with ``safety``, brake for what their auxiliary heads predict (agents.safety).
 
     A missing or corrupt checkpoint raises CheckpointError with one clear line.
     """
@@ -33,5 +34,6 @@ def make_agent(name: str, checkpoint: str | Path | None = None) -> Agent:
     if name in DEFAULT_CHECKPOINTS:
         from metdrive_sumo.agents.metdrive import MetDriveAgent
 
-        return MetDriveAgent(checkpoint if checkpoint is not None else default_checkpoint(name), name=name)
+        return MetDriveAgent(checkpoint if checkpoint is not None else default_checkpoint(name), name=name,
+                             safety=safety)
     raise ValueError(f"unknown agent {name!r} (known: {', '.join(AGENTS)})")

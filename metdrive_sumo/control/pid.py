@@ -12,6 +12,8 @@ y left, metres, ``waypoint_dt_s`` apart):
 - creep: after ``stuck_time_s`` (55 s, TransFuser's 1100 frames at 20 Hz) below 0.1 m/s, the
   desired speed is forced to 4 m/s for ``creep_time_s`` (1.5 s), unless ``way_ahead_occupied``
   (TransFuser's LiDAR safety box): then it brakes and the stopped timer restarts (wait it out).
+- ``must_stop`` (the agent's safety rules) brakes fully, except while creeping: the creep rule is
+  what ends a standoff, so only ``way_ahead_occupied`` holds it back.
 
 Both PIDs take an integral as the mean of the last 20 errors and a derivative as the last
 difference, per call: their gains assume TransFuser's 10 Hz policy rate. Non-finite waypoints
@@ -93,6 +95,7 @@ class ControlResult:
     desired_speed_mps: float
     creeping: bool = False
     creep_blocked: bool = False  # a creep was cancelled because the way ahead is occupied
+    safety_stop: bool = False  # braked because the caller said must_stop
     non_finite_waypoints: bool = False
 
 
@@ -100,7 +103,7 @@ FULL_BRAKE = Control(steer=0.0, throttle=0.0, brake=1.0)
 
 
 def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: ControllerState,
-                         way_ahead_occupied: bool = False) -> ControlResult:
+                         way_ahead_occupied: bool = False, must_stop: bool = False) -> ControlResult:
     """Follow (K >= 2, 2) ego-frame waypoints (array or tensor) at the measured ``speed_mps``."""
     points = _as_points(waypoints_ego)
     if not math.isfinite(speed_mps):
@@ -115,8 +118,10 @@ def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: Control
     if creep_blocked:
         state.creep_left_s, creeping = 0.0, False
 
+    safety_stop = must_stop and not creeping
     desired_mps = c.creep_speed_mps if creeping else float(np.linalg.norm(points[0] - points[1])) / c.waypoint_dt_s
-    brake = creep_blocked or desired_mps < c.brake_speed_mps or speed_mps / desired_mps > c.brake_ratio
+    brake = (creep_blocked or safety_stop or desired_mps < c.brake_speed_mps
+             or speed_mps / desired_mps > c.brake_ratio)
     delta_mps = min(max(desired_mps - speed_mps, 0.0), c.clip_delta_mps)
     throttle = min(max(state.speed.step(delta_mps), 0.0), c.max_throttle)
     aim = (points[0] + points[1]) / 2.0
@@ -129,7 +134,7 @@ def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: Control
         state.creep_left_s -= c.step_dt_s
     state.stopped_s = state.stopped_s + c.step_dt_s if speed_mps < c.stopped_speed_mps else 0.0
     control = Control(steer=steer, throttle=0.0 if brake else throttle, brake=1.0 if brake else 0.0)
-    return ControlResult(control, desired_mps, creeping=creeping, creep_blocked=creep_blocked)
+    return ControlResult(control, desired_mps, creeping=creeping, creep_blocked=creep_blocked, safety_stop=safety_stop)
 
 
 def _as_points(waypoints_ego: object) -> np.ndarray:

@@ -79,8 +79,14 @@ class METDrive(nn.Module):
         return {"loss": total, "l1": l1, "tg": tg, **aux}
 
     @property
+    def aux_output_keys(self) -> tuple[str, ...]:
+        """The outputs ``with_aux=True`` adds, in this order."""
+        heads = (("occupancy_logits", self.config.occupancy_weight), ("light_logits", self.config.light_weight))
+        return tuple(key for key, weight in heads if weight > 0)
+
+    @property
     def has_aux_heads(self) -> bool:
-        return self.config.occupancy_weight > 0 or self.config.light_weight > 0
+        return bool(self.aux_output_keys)
 
     def aux_losses(self, output: Mapping[str, torch.Tensor], batch: Mapping[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         """{occupancy, light} BCE losses of the auxiliary heads' outputs (zero for a head the model lacks)."""

@@ -1,0 +1,64 @@
+"""The learned agent's safety rules: stop for what its own auxiliary heads predict (InterFuser-style).
+
+A checkpoint trained with auxiliary heads (``train --occupancy-weight`` / ``--light-weight``) also
+predicts, every step, the BEV occupancy of the other road users and whether a light to stop for lies
+ahead. The controller brakes fully when
+
+- an occupied cell (probability above ``occupancy_threshold``) lies in the ego's corridor: the path
+  through the predicted waypoints (straight on beyond them), ``corridor_half_width_m`` to either
+  side, from the front bumper to a look-ahead of ``margin_m`` + the braking distance at
+  ``decel_mps2`` (TransFuser++'s expert: braking distance + 2.5 m); or
+- the light probability is above ``light_threshold``; that also holds back the creep rule.
+
+Everything here reads the network's outputs only, never the simulator's ground truth.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from metdrive_sumo.sensors.bev import OCCUPANCY_DOWNSAMPLE, BevConfig
+from metdrive_sumo.sensors.lidar import LidarConfig
+
+
+@dataclass(frozen=True)
+class SafetyConfig:
+    occupancy_threshold: float = 0.5
+    light_threshold: float = 0.5
+    corridor_half_width_m: float = 1.2  # from the path's centre line
+    margin_m: float = 2.5  # beyond the braking distance, from the front bumper
+    decel_mps2: float = 3.0  # for the braking distance
+    sample_step_m: float = 0.5  # corridor centre-line spacing
+
+
+def corridor_mask(waypoints_ego: np.ndarray, speed_mps: float, ego_length_m: float, lidar: LidarConfig,
+                  bev: BevConfig, config: SafetyConfig = SafetyConfig()) -> np.ndarray:
+    """(rows, cols) bool over the occupancy grid: the cells the ego drives through within the look-ahead.
+
+    ``waypoints_ego`` (K, 2) in the ego frame (x forward, y left, metres from the box centre)."""
+    path = np.vstack([[0.0, 0.0], np.asarray(waypoints_ego, dtype=np.float64)])
+    steps = np.diff(path, axis=0)
+    lengths = np.linalg.norm(steps, axis=1)
+    moving = lengths > 1e-3
+    heading = steps[moving][-1] / lengths[moving][-1] if moving.any() else np.array([1.0, 0.0])
+    look_ahead_m = config.margin_m + speed_mps**2 / (2 * config.decel_mps2)
+    needed_m = ego_length_m / 2 + look_ahead_m
+    path = np.vstack([path[[0]], path[1:][moving], path[-1] + heading * max(needed_m - lengths.sum(), 0.0)])
+    cumulative = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+    arc = np.arange(ego_length_m / 2, needed_m + 1e-9, config.sample_step_m)
+    centre = np.column_stack([np.interp(arc, cumulative, path[:, 0]), np.interp(arc, cumulative, path[:, 1])])
+    _, rows, cols = bev.shape
+    cell_m = OCCUPANCY_DOWNSAMPLE / bev.pixels_per_m
+    cell_x = bev.forward_m - (np.arange(rows // OCCUPANCY_DOWNSAMPLE) + 0.5) * cell_m + lidar.mount_x_m
+    cell_y = bev.half_width_m - (np.arange(cols // OCCUPANCY_DOWNSAMPLE) + 0.5) * cell_m + lidar.mount_y_m
+    cells = np.stack(np.meshgrid(cell_x, cell_y, indexing="ij"), axis=-1)  # (rows, cols, 2) ego frame
+    distance = np.linalg.norm(cells[:, :, None, :] - centre[None, None], axis=-1).min(axis=2)
+    return distance <= config.corridor_half_width_m
+
+
+def obstacle_in_corridor(occupancy_probability: np.ndarray, corridor: np.ndarray,
+                         config: SafetyConfig = SafetyConfig()) -> bool:
+    """True if a predicted occupied cell lies in the corridor."""
+    return bool((occupancy_probability[corridor] > config.occupancy_threshold).any())

@@ -1,0 +1,89 @@
+"""The learned agent's safety rules: the corridor it checks and the brake they give in the closed loop."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from metdrive_sumo.agents.metdrive import MetDriveAgent
+from metdrive_sumo.agents.safety import SafetyConfig, corridor_mask, obstacle_in_corridor
+from metdrive_sumo.evaluation.runner import RouteJob, run_route
+from metdrive_sumo.model import build_model, save_checkpoint
+from metdrive_sumo.sensors import BevConfig, LidarConfig
+from metdrive_sumo.sensors.bev import OCCUPANCY_DOWNSAMPLE
+from metdrive_sumo.training.spec import INPUT_SPEC_KEY, InputSpec
+
+LIDAR, BEV = LidarConfig(), BevConfig()
+EGO_LENGTH_M = 4.6
+
+
+def cell_centres(shape: tuple[int, int]) -> np.ndarray:
+    """(rows, cols, 2) ego-frame centres of the occupancy cells (x forward, y left)."""
+    cell_m = OCCUPANCY_DOWNSAMPLE / BEV.pixels_per_m
+    x = BEV.forward_m - (np.arange(shape[0]) + 0.5) * cell_m + LIDAR.mount_x_m
+    y = BEV.half_width_m - (np.arange(shape[1]) + 0.5) * cell_m + LIDAR.mount_y_m
+    return np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
+
+
+def test_corridor_runs_ahead_of_the_bumper_along_the_path_and_grows_with_speed() -> None:
+    straight = np.column_stack([np.arange(1, 5) * 4.0, np.zeros(4)])
+    standing = corridor_mask(np.zeros((4, 2)), 0.0, EGO_LENGTH_M, LIDAR, BEV)
+    centres = cell_centres(standing.shape)
+    fast = corridor_mask(straight, 8.0, EGO_LENGTH_M, LIDAR, BEV)
+    reach = lambda mask: centres[mask][:, 0].max()  # noqa: E731
+    assert reach(standing) == pytest.approx(EGO_LENGTH_M / 2 + SafetyConfig().margin_m, abs=1.0)
+    assert reach(fast) == pytest.approx(EGO_LENGTH_M / 2 + 2.5 + 8.0**2 / 6.0, abs=1.0)
+    assert np.abs(centres[fast][:, 1]).max() <= SafetyConfig().corridor_half_width_m  # the own lane only
+    left_turn = np.array([[3.0, 0.2], [5.5, 1.5], [7.0, 4.0], [7.5, 7.0]])
+    turning = corridor_mask(left_turn, 6.0, EGO_LENGTH_M, LIDAR, BEV)
+    assert (centres[turning][:, 1] > 3.0).any() and (centres[turning][:, 1] < -1.2).sum() == 0  # bends left
+    probability = np.zeros(standing.shape)
+    probability[np.argmin(np.abs(centres[:, 0, 0] - 10.0)), np.argmin(np.abs(centres[0, :, 1] - 0.0))] = 0.9
+    assert obstacle_in_corridor(probability, fast) and not obstacle_in_corridor(probability, standing)
+
+
+def aux_checkpoint(path: Path, occupancy_bias: float, light_bias: float) -> Path:
+    """An untrained METDrive whose auxiliary heads say "occupied" / "red light" (bias +) or never (bias -)."""
+    torch.manual_seed(0)
+    model = build_model("lite", occupancy_weight=1.0, light_weight=1.0)
+    with torch.no_grad():
+        model.perception.occupancy_head.refine[-1].weight.zero_()
+        model.perception.occupancy_head.refine[-1].bias.fill_(occupancy_bias)
+        model.perception.light_head.mlp[-1].weight.zero_()
+        model.perception.light_head.mlp[-1].bias.fill_(light_bias)
+    save_checkpoint(path, model, model.config, {INPUT_SPEC_KEY: InputSpec().to_dict()})
+    return path
+
+
+class EpisodeCut(Exception):
+    """Ends the drive after a few steps."""
+
+
+class Results:
+    def __init__(self, agent: MetDriveAgent, steps: int) -> None:
+        self.agent, self.steps, self.results = agent, steps, []
+
+    def on_start(self, job, world) -> None:
+        pass
+
+    def on_step(self, snapshot, control, infractions) -> None:
+        self.results.append(self.agent.last_result)
+        if len(self.results) >= self.steps:
+            raise EpisodeCut
+
+
+@pytest.mark.parametrize("occupancy_bias, light_bias", [(10.0, -10.0), (-10.0, 10.0)])
+def test_predicted_obstacle_or_light_brakes_the_agent_unless_safety_is_off(tmp_path: Path, occupancy_bias: float,
+                                                                           light_bias: float) -> None:
+    checkpoint = aux_checkpoint(tmp_path / "aux.pt", occupancy_bias, light_bias)
+    job = RouteJob(net="town02", seed=1, route_length_m=200.0, traffic="empty")
+    for safety in (True, False):
+        agent = MetDriveAgent(checkpoint, safety=safety)
+        log = Results(agent, 20)
+        with pytest.raises(EpisodeCut):
+            run_route(job, agent, [log])
+        stops = [r.safety_stop for r in log.results]
+        assert all(stops) if safety else not any(stops)
