@@ -234,8 +234,10 @@ def test_the_frozen_driver_predicts_what_the_network_does(variant: str, aux: dic
             expected = model(inputs, with_aux=bool(aux))
         outputs = driver(inputs)
         assert set(outputs) == ({"waypoints", "occupancy", "light"} if aux else {"waypoints"})
+        assert outputs["waypoints"].shape == expected["waypoints"].shape
         assert torch.allclose(outputs["waypoints"], expected["waypoints"], atol=1e-5)
         if aux:  # probabilities, not logits
+            assert outputs["occupancy"].shape == (1, 1, 32, 32) and outputs["light"].shape == (1,)
             assert torch.allclose(outputs["occupancy"], torch.sigmoid(expected["occupancy_logits"]), atol=1e-5)
             assert torch.allclose(outputs["light"], torch.sigmoid(expected["light_logits"]), atol=1e-5)
     with pytest.raises(ValueError, match="traced"):

@@ -13,25 +13,17 @@ from metdrive_sumo.agents.safety import SafetyConfig, corridor_mask, obstacle_in
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import build_model, save_checkpoint
 from metdrive_sumo.sensors import BevConfig, LidarConfig
-from metdrive_sumo.sensors.bev import OCCUPANCY_DOWNSAMPLE
+from metdrive_sumo.sensors.bev import box_occupancy, occupancy_cell_centres
 from metdrive_sumo.training.spec import INPUT_SPEC_KEY, InputSpec
 
 LIDAR, BEV = LidarConfig(), BevConfig()
 EGO_LENGTH_M = 4.6
 
 
-def cell_centres(shape: tuple[int, int]) -> np.ndarray:
-    """(rows, cols, 2) ego-frame centres of the occupancy cells (x forward, y left)."""
-    cell_m = OCCUPANCY_DOWNSAMPLE / BEV.pixels_per_m
-    x = BEV.forward_m - (np.arange(shape[0]) + 0.5) * cell_m + LIDAR.mount_x_m
-    y = BEV.half_width_m - (np.arange(shape[1]) + 0.5) * cell_m + LIDAR.mount_y_m
-    return np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
-
-
 def test_corridor_runs_ahead_of_the_bumper_along_the_path_and_grows_with_speed() -> None:
     straight = np.column_stack([np.arange(1, 5) * 4.0, np.zeros(4)])
     standing = corridor_mask(np.zeros((4, 2)), 0.0, EGO_LENGTH_M, LIDAR, BEV)
-    centres = cell_centres(standing.shape)
+    centres = occupancy_cell_centres(BEV) + (LIDAR.mount_x_m, LIDAR.mount_y_m)
     fast = corridor_mask(straight, 8.0, EGO_LENGTH_M, LIDAR, BEV)
     reach = lambda mask: centres[mask][:, 0].max()  # noqa: E731
     assert reach(standing) == pytest.approx(EGO_LENGTH_M / 2 + SafetyConfig().margin_m, abs=1.0)
@@ -43,6 +35,20 @@ def test_corridor_runs_ahead_of_the_bumper_along_the_path_and_grows_with_speed()
     probability = np.zeros(standing.shape)
     probability[np.argmin(np.abs(centres[:, 0, 0] - 10.0)), np.argmin(np.abs(centres[0, :, 1] - 0.0))] = 0.9
     assert obstacle_in_corridor(probability, fast) and not obstacle_in_corridor(probability, standing)
+    noisy_stop = np.array([[0.3, 0.0], [0.6, 0.0], [0.6, 0.01], [0.598, -0.01]])  # centimetre noise at the end
+    assert reach(corridor_mask(noisy_stop, 1.0, EGO_LENGTH_M, LIDAR, BEV)) == pytest.approx(reach(standing), abs=1.0)
+
+
+def test_a_rasterised_car_in_the_lane_ahead_is_an_obstacle_and_one_in_the_next_lane_is_not() -> None:
+    straight = np.column_stack([np.arange(1, 5) * 4.0, np.zeros(4)])
+    corridor = corridor_mask(straight, 6.0, EGO_LENGTH_M, LIDAR, BEV)  # reaches 2.3 + 2.5 + 6 m ahead
+    def car(ahead_m: float, left_m: float) -> np.ndarray:  # its centre, in the ego frame; 4.5 x 1.8 m
+        box = [[ahead_m - LIDAR.mount_x_m, left_m - LIDAR.mount_y_m, 0.0, 4.5, 1.8]]
+        return box_occupancy(np.array(box), BEV).astype(np.float32)
+
+    assert obstacle_in_corridor(car(10.0, 0.0), corridor)  # rear bumper 7.75 m ahead of the centre
+    assert not obstacle_in_corridor(car(10.0, 3.5), corridor)  # the next lane, 3.5 m to the left
+    assert not obstacle_in_corridor(car(16.0, 0.0), corridor)  # beyond the look-ahead
 
 
 def aux_checkpoint(path: Path, occupancy_bias: float, light_bias: float) -> Path:

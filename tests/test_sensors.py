@@ -218,7 +218,7 @@ def test_box_occupancy_marks_the_cells_under_each_box_on_the_bev_extent():
     behind = [-5.0, 0.0, 0.0, 4.5, 1.8]
     grid = box_occupancy(np.array([car_ahead, crossing, behind]), config)
     assert grid.shape == (32, 32) and grid.dtype == np.uint8
-    assert grid[20:24, 19].all() and grid[18, 19] == 0 and grid[25, 19] == 0  # x 7.75..12.25 m: rows 20-23
+    assert grid[20:24, 19].all() and grid[18, 19] == 0 and grid[25, 19] == 0  # x 7.75..12.25 m: rows 20-23 and the outline's
     assert grid[12, 9:12].all() and grid[12, 5] == 0 and grid[12, 14] == 0  # across: 4 m along y
     assert grid[28:].sum() == 0 and grid.sum() < 40
     assert box_occupancy(np.zeros((0, 5)), config).sum() == 0

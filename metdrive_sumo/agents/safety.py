@@ -8,7 +8,8 @@ ahead. The controller brakes fully when
   through the predicted waypoints (straight on beyond them), ``corridor_half_width_m`` to either
   side, from the front bumper to a look-ahead of ``margin_m`` + the braking distance at
   ``decel_mps2`` (TransFuser++'s expert: braking distance + 2.5 m); or
-- the light probability is above ``light_threshold``; that also holds back the creep rule.
+- the light probability is above ``light_threshold``; that also holds back the creep rule (which
+  then reports ``creep_blocked``), as TransFuser's LiDAR box does.
 
 Everything here reads the network's outputs only, never the simulator's ground truth.
 """
@@ -19,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from metdrive_sumo.sensors.bev import OCCUPANCY_DOWNSAMPLE, BevConfig
+from metdrive_sumo.sensors.bev import BevConfig, occupancy_cell_centres
 from metdrive_sumo.sensors.lidar import LidarConfig
 
 
@@ -37,23 +38,21 @@ def corridor_mask(waypoints_ego: np.ndarray, speed_mps: float, ego_length_m: flo
                   bev: BevConfig, config: SafetyConfig = SafetyConfig()) -> np.ndarray:
     """(rows, cols) bool over the occupancy grid: the cells the ego drives through within the look-ahead.
 
-    ``waypoints_ego`` (K, 2) in the ego frame (x forward, y left, metres from the box centre)."""
+    ``waypoints_ego`` (K, 2) in the ego frame (x forward, y left, metres from the box centre). Beyond
+    the last waypoint the corridor goes on along the direction from a point at least 1 m back on the
+    path (straight ahead for a path under 1 m or one that ends backwards: a near-standstill
+    prediction's centimetre noise must not turn it)."""
     path = np.vstack([[0.0, 0.0], np.asarray(waypoints_ego, dtype=np.float64)])
-    steps = np.diff(path, axis=0)
-    lengths = np.linalg.norm(steps, axis=1)
-    moving = lengths > 1e-3
-    heading = steps[moving][-1] / lengths[moving][-1] if moving.any() else np.array([1.0, 0.0])
-    look_ahead_m = config.margin_m + speed_mps**2 / (2 * config.decel_mps2)
-    needed_m = ego_length_m / 2 + look_ahead_m
-    path = np.vstack([path[[0]], path[1:][moving], path[-1] + heading * max(needed_m - lengths.sum(), 0.0)])
+    back = np.flatnonzero(np.linalg.norm(path - path[-1], axis=1) >= 1.0)
+    direction = path[-1] - path[back[-1]] if len(back) else np.array([1.0, 0.0])
+    if direction[0] <= 0.0:
+        direction = np.array([1.0, 0.0])
+    needed_m = ego_length_m / 2 + config.margin_m + speed_mps**2 / (2 * config.decel_mps2)
+    path = np.vstack([path, path[-1] + direction / np.linalg.norm(direction) * needed_m])
     cumulative = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
     arc = np.arange(ego_length_m / 2, needed_m + 1e-9, config.sample_step_m)
     centre = np.column_stack([np.interp(arc, cumulative, path[:, 0]), np.interp(arc, cumulative, path[:, 1])])
-    _, rows, cols = bev.shape
-    cell_m = OCCUPANCY_DOWNSAMPLE / bev.pixels_per_m
-    cell_x = bev.forward_m - (np.arange(rows // OCCUPANCY_DOWNSAMPLE) + 0.5) * cell_m + lidar.mount_x_m
-    cell_y = bev.half_width_m - (np.arange(cols // OCCUPANCY_DOWNSAMPLE) + 0.5) * cell_m + lidar.mount_y_m
-    cells = np.stack(np.meshgrid(cell_x, cell_y, indexing="ij"), axis=-1)  # (rows, cols, 2) ego frame
+    cells = occupancy_cell_centres(bev) + (lidar.mount_x_m, lidar.mount_y_m)  # ego frame
     distance = np.linalg.norm(cells[:, :, None, :] - centre[None, None], axis=-1).min(axis=2)
     return distance <= config.corridor_half_width_m
 

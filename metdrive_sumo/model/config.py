@@ -98,9 +98,10 @@ class ModelConfig:
         if bad_heads or self.d_model % self.temporal_heads or self.d_model % 2:
             raise ValueError("fusion_heads must divide the fused stage widths, temporal_heads must divide "
                              "d_model, and d_model must be even")
-        if self.occupancy_weight < 0 or self.light_weight < 0 or self.occupancy_pos_weight <= 0 or stages < 2:
-            raise ValueError("need occupancy_weight >= 0, light_weight >= 0, occupancy_pos_weight > 0 "
-                             "and at least 2 stages")
+        if self.occupancy_weight < 0 or self.light_weight < 0 or self.occupancy_pos_weight <= 0:
+            raise ValueError("need occupancy_weight >= 0, light_weight >= 0 and occupancy_pos_weight > 0")
+        if self.occupancy_weight > 0 and stages < 2:
+            raise ValueError("an occupancy head needs at least 2 stages (it adds the second one's map)")
         if not self.join_sizes or self.join_sizes[-1] != self.gru_hidden:
             raise ValueError("join_sizes must end with gru_hidden (the GRU's initial hidden state)")
 

@@ -58,7 +58,7 @@ def temporal_guidance_loss(full: torch.Tensor, recent: torch.Tensor, past: torch
 def occupancy_loss(logits: torch.Tensor, target: torch.Tensor, pos_weight: float) -> torch.Tensor:
     """Binary cross-entropy of (B, 1, h, w) occupancy logits against a {0, 1} grid, occupied cells
     weighted ``pos_weight`` (they are a few percent of the grid), averaged over all cells."""
-    return F.binary_cross_entropy_with_logits(logits, target, pos_weight=torch.tensor(pos_weight))
+    return F.binary_cross_entropy_with_logits(logits, target, pos_weight=logits.new_tensor(pos_weight))
 
 
 def light_loss(logits: torch.Tensor, target: torch.Tensor) -> torch.Tensor:

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-OCCUPANCY_DOWNSAMPLE = 4  # occupancy cells per BEV pixel side (lite: 128 px at 4 px/m -> 32 cells of 1 m)
+OCCUPANCY_DOWNSAMPLE = 4  # BEV pixels per occupancy cell side (lite: 128 px at 4 px/m -> 32 cells of 1 m)
 _SUBPIXEL_BITS = 4  # fillPoly's fixed-point precision
 
 
@@ -81,7 +81,10 @@ def lidar_to_bev(points: np.ndarray, config: BevConfig, target_xy_m: np.ndarray 
 
 def box_occupancy(boxes: np.ndarray, config: BevConfig) -> np.ndarray:
     """(rows, cols) uint8 grid, 1 where a sensor-frame box (A, 5: x_m, y_m, heading_rad, length_m, width_m)
-    covers a cell; the BEV's extent and orientation, ``OCCUPANCY_DOWNSAMPLE`` times coarser."""
+    touches a cell; the BEV's extent and orientation, ``OCCUPANCY_DOWNSAMPLE`` times coarser.
+
+    cv2.fillPoly marks the cells of the outline too, so a box grows by about half a cell per side:
+    a margin the safety rules keep."""
     _, rows, cols = config.shape
     grid = np.zeros((rows // OCCUPANCY_DOWNSAMPLE, cols // OCCUPANCY_DOWNSAMPLE), np.uint8)
     boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 5)
@@ -104,3 +107,12 @@ def box_occupancy(boxes: np.ndarray, config: BevConfig) -> np.ndarray:
     polygons = np.rint(np.stack([col[near] - 0.5, row[near] - 0.5], axis=2) * scale).astype(np.int32)
     cv2.fillPoly(grid, list(polygons), 1, lineType=cv2.LINE_8, shift=_SUBPIXEL_BITS)
     return grid
+
+
+def occupancy_cell_centres(config: BevConfig) -> np.ndarray:
+    """(rows, cols, 2) sensor-frame (x forward, y left) centres of the :func:`box_occupancy` cells."""
+    _, rows, cols = config.shape
+    cell_m = OCCUPANCY_DOWNSAMPLE / config.pixels_per_m
+    x_m = config.forward_m - (np.arange(rows // OCCUPANCY_DOWNSAMPLE) + 0.5) * cell_m
+    y_m = config.half_width_m - (np.arange(cols // OCCUPANCY_DOWNSAMPLE) + 0.5) * cell_m
+    return np.stack(np.meshgrid(x_m, y_m, indexing="ij"), axis=-1)
