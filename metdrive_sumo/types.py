@@ -76,6 +76,9 @@ class Actors:
         return len(self.ids)
 
 
+RED_LETTERS, YELLOW_LETTERS = "rRu", "yY"  # SUMO signal letters meaning stop, and about to turn red
+
+
 @dataclass(frozen=True)
 class LightInfo:
     """The traffic light governing the ego's next junction on its route, if any."""
@@ -87,11 +90,11 @@ class LightInfo:
 
     @property
     def is_red(self) -> bool:
-        return self.state in "rRu"
+        return self.state in RED_LETTERS
 
     @property
     def is_yellow(self) -> bool:
-        return self.state in "yY"
+        return self.state in YELLOW_LETTERS
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, waypoints_to_control
-from metdrive_sumo.types import Route
+from metdrive_sumo.types import RED_LETTERS, YELLOW_LETTERS, Route
 
 HISTORY_FEATURES = ("theta_rad", "steer", "throttle", "dx", "dy")  # the temporal branch's input channels
 HISTORY_CONTROLS = ("controller", "recorded")  # where training takes the history's controls from
@@ -145,7 +145,8 @@ def next_target(route: Route, route_index: int) -> tuple[np.ndarray, int]:
 
 
 LIGHT_HAZARD_RANGE_M = 20.0  # a red light's stop line closer than this along the route is a hazard
-LIGHT_HAZARD_YELLOW_DECEL_MPS2 = 3.5  # a yellow is one only if stopping needs no harder braking (as the expert)
+LIGHT_HAZARD_YELLOW_DECEL_MPS2 = 3.5  # a yellow is one only if stopping needs no harder braking (the expert's
+# yellow_max_decel_mps2; the expert decides once per light, on its stop margin, so near the limit they differ)
 
 
 def light_hazards(states: np.ndarray, light_states: tuple[str, ...], light_distances_m: np.ndarray) -> np.ndarray:
@@ -153,8 +154,8 @@ def light_hazards(states: np.ndarray, light_states: tuple[str, ...], light_dista
     at ``LIGHT_HAZARD_YELLOW_DECEL_MPS2``, and its stop line lies 0 to ``LIGHT_HAZARD_RANGE_M`` ahead."""
     distance_m = np.nan_to_num(np.asarray(light_distances_m, dtype=np.float64), nan=-1.0)
     letter = np.array([s[:1] for s in light_states])
-    red = np.isin(letter, list("rRu"))
+    red = np.isin(letter, list(RED_LETTERS))
     speed_mps = states[:, COLUMNS["speed_mps"]]
     stoppable = speed_mps**2 / (2 * np.maximum(distance_m, 0.1)) <= LIGHT_HAZARD_YELLOW_DECEL_MPS2
-    yellow = np.isin(letter, list("yY")) & stoppable
+    yellow = np.isin(letter, list(YELLOW_LETTERS)) & stoppable
     return (red | yellow) & (distance_m >= 0.0) & (distance_m <= LIGHT_HAZARD_RANGE_M)
