@@ -119,3 +119,14 @@ def test_must_stop_brakes_except_while_creeping() -> None:
     blocked = [waypoints_to_control(straight(5.0), 0.0, state, way_ahead_occupied=True, must_stop=True)
                for _ in range(21)]
     assert not any(r.creeping for r in blocked) and blocked[-1].control.brake == 1.0  # ... unless held back
+
+
+def test_a_clear_way_ends_a_standstill_after_seconds_and_yields_to_a_new_stop() -> None:
+    state = ControllerState(ControllerConfig(step_dt_s=0.5, clear_stuck_time_s=2.0))
+    waiting = [waypoints_to_control(np.zeros((4, 2)), 0.0, state, way_clear=True) for _ in range(5)]
+    assert not any(r.creeping for r in waiting[:4]) and waiting[4].creeping  # 2 s standing, then off it goes
+    assert waiting[4].control.throttle > 0.0
+    stopped = waypoints_to_control(np.zeros((4, 2)), 1.0, state, must_stop=True)
+    assert stopped.creep_blocked and stopped.control.brake == 1.0  # an obstacle appears: brake at once
+    state = ControllerState(ControllerConfig(step_dt_s=0.5, clear_stuck_time_s=2.0))
+    assert not any(waypoints_to_control(np.zeros((4, 2)), 0.0, state).creeping for _ in range(20))  # not clear: wait

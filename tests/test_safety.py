@@ -9,7 +9,7 @@ import pytest
 import torch
 
 from metdrive_sumo.agents.metdrive import MetDriveAgent
-from metdrive_sumo.agents.safety import SafetyConfig, corridor_mask, obstacle_in_corridor
+from metdrive_sumo.agents.safety import SafetyConfig, corridor_mask, lidar_evidence, obstacle_in_corridor
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import build_model, save_checkpoint
 from metdrive_sumo.sensors import BevConfig, LidarConfig
@@ -51,6 +51,22 @@ def test_a_rasterised_car_in_the_lane_ahead_is_an_obstacle_and_one_in_the_next_l
     assert not obstacle_in_corridor(car(16.0, 0.0), corridor)  # beyond the look-ahead
 
 
+def test_only_lidar_returns_at_road_user_height_confirm_a_predicted_obstacle() -> None:
+    straight = np.column_stack([np.arange(1, 5) * 4.0, np.zeros(4)])
+    corridor = corridor_mask(straight, 6.0, EGO_LENGTH_M, LIDAR, BEV)
+    predicted = np.zeros(corridor.shape, np.float32)
+    predicted[corridor] = 0.9  # the head sees something everywhere in the corridor
+
+    def returns(ahead_m: float, height_m: float) -> np.ndarray:  # a few points 8 m ahead, in the sensor frame
+        return np.array([[ahead_m - LIDAR.mount_x_m, dy, height_m - LIDAR.mount_z_m, 0.5] for dy in (-0.3, 0.0, 0.3)],
+                        np.float32)
+
+    for height_m, confirmed in [(1.0, True), (0.1, False), (4.5, False)]:  # a car; the road; a light head above
+        evidence = lidar_evidence(returns(8.0, height_m), LIDAR, BEV)
+        assert obstacle_in_corridor(predicted, corridor, evidence) == confirmed, height_m
+    assert not obstacle_in_corridor(np.zeros(corridor.shape), corridor, lidar_evidence(returns(8.0, 1.0), LIDAR, BEV))
+
+
 def aux_checkpoint(path: Path, occupancy_bias: float, light_bias: float) -> Path:
     """An untrained METDrive whose auxiliary heads say "occupied" / "red light" (bias +) or never (bias -)."""
     torch.manual_seed(0)
@@ -81,15 +97,15 @@ class Results:
             raise EpisodeCut
 
 
-@pytest.mark.parametrize("occupancy_bias, light_bias", [(10.0, -10.0), (-10.0, 10.0)])
-def test_predicted_obstacle_or_light_brakes_the_agent_unless_safety_is_off(tmp_path: Path, occupancy_bias: float,
-                                                                           light_bias: float) -> None:
+@pytest.mark.parametrize("occupancy_bias, light_bias, stops", [(10.0, -10.0, False), (-10.0, 10.0, True)])
+def test_a_predicted_light_brakes_the_agent_and_an_unconfirmed_obstacle_does_not(
+        tmp_path: Path, occupancy_bias: float, light_bias: float, stops: bool) -> None:
     checkpoint = aux_checkpoint(tmp_path / "aux.pt", occupancy_bias, light_bias)
-    job = RouteJob(net="town02", seed=1, route_length_m=200.0, traffic="empty")
+    job = RouteJob(net="town02", seed=1, route_length_m=200.0, traffic="empty")  # nothing ahead to confirm
     for safety in (True, False):
         agent = MetDriveAgent(checkpoint, safety=safety)
         log = Results(agent, 20)
         with pytest.raises(EpisodeCut):
             run_route(job, agent, [log])
-        stops = [r.safety_stop for r in log.results]
-        assert all(stops) if safety else not any(stops)
+        stopped = [r.safety_stop for r in log.results]
+        assert all(stopped) if safety and stops else not any(stopped)

@@ -31,7 +31,7 @@ import numpy as np
 import sumolib
 import torch
 
-from metdrive_sumo.agents.safety import SafetyConfig, corridor_mask, obstacle_in_corridor
+from metdrive_sumo.agents.safety import SafetyConfig, corridor_mask, lidar_evidence, obstacle_in_corridor
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, ControlResult, waypoints_to_control
 from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, history_features, next_target,
                                          smooth_controls, target_point_ego)
@@ -151,9 +151,10 @@ class MetDriveAgent:
         outputs = self._driver(inputs)
         waypoints = outputs["waypoints"][0].numpy()
         occupied = way_ahead_occupied(frame.lidar_xyzi, self.rig_config.lidar, snapshot.ego)
-        light_stop, obstacle = self._safety_rules(outputs, waypoints, snapshot.ego)
+        light_stop, obstacle, clear = self._safety_rules(outputs, waypoints, snapshot.ego, frame.lidar_xyzi)
         result = waypoints_to_control(waypoints, snapshot.ego.speed_mps, self._controller,
-                                      way_ahead_occupied=occupied or light_stop, must_stop=light_stop or obstacle)
+                                      way_ahead_occupied=occupied or light_stop, must_stop=light_stop or obstacle,
+                                      way_clear=clear and not occupied)
         if result.non_finite_waypoints:
             self.non_finite_events += 1
             if self.non_finite_events == 1:
@@ -162,15 +163,25 @@ class MetDriveAgent:
         self.last_waypoints, self.last_inputs, self.last_outputs, self.last_result = waypoints, inputs, outputs, result
         return result.control
 
-    def _safety_rules(self, outputs: dict[str, torch.Tensor], waypoints: np.ndarray, ego: EgoState) -> tuple[bool, bool]:
-        """(a light to stop for, an obstacle in the corridor) as the auxiliary heads predict them."""
+    def _safety_rules(self, outputs: dict[str, torch.Tensor], waypoints: np.ndarray, ego: EgoState,
+                      lidar_xyzi: np.ndarray) -> tuple[bool, bool, bool]:
+        """(a light to stop for, an obstacle in the corridor, the way clear to start off) as the auxiliary
+        heads predict them; the way is clear only for a model with both heads, up to the look-ahead of
+        the creep speed."""
         if not self.safety or not np.isfinite(waypoints).all():
-            return False, False
+            return False, False, False
         c = self.safety_config
         light_stop = "light" in outputs and float(outputs["light"][0]) > c.light_threshold
-        obstacle = False
-        if "occupancy" in outputs:
-            corridor = corridor_mask(waypoints, ego.speed_mps, ego.length_m, self.rig_config.lidar,
-                                     self.rig_config.bev, c)
-            obstacle = obstacle_in_corridor(outputs["occupancy"][0, 0].numpy(), corridor, c)
-        return light_stop, obstacle
+        if "occupancy" not in outputs:
+            return light_stop, False, False
+        lidar, bev = self.rig_config.lidar, self.rig_config.bev
+        occupancy, evidence = outputs["occupancy"][0, 0].numpy(), lidar_evidence(lidar_xyzi, lidar, bev, c)
+
+        def blocked(speed_mps: float) -> bool:
+            corridor = corridor_mask(waypoints, speed_mps, ego.length_m, lidar, bev, c)
+            return obstacle_in_corridor(occupancy, corridor, evidence, c)
+
+        obstacle = blocked(ego.speed_mps)
+        start_speed_mps = max(ego.speed_mps, self.controller_config.creep_speed_mps)
+        clear = "light" in outputs and not light_stop and not obstacle and not blocked(start_speed_mps)
+        return light_stop, obstacle, clear

@@ -4,10 +4,14 @@ A checkpoint trained with auxiliary heads (``train --occupancy-weight`` / ``--li
 predicts, every step, the BEV occupancy of the other road users and whether a light to stop for lies
 ahead. The controller brakes fully when
 
-- an occupied cell (probability above ``occupancy_threshold``) lies in the ego's corridor: the path
-  through the predicted waypoints (straight on beyond them), ``corridor_half_width_m`` to either
-  side, from the front bumper to a look-ahead of ``margin_m`` + the braking distance at
-  ``decel_mps2`` (TransFuser++'s expert: braking distance + 2.5 m); or
+- an occupied cell (probability above ``occupancy_threshold``) that LiDAR returns at road-user
+  height confirm (``confirm_min_height_m`` to ``confirm_max_height_m`` above the ground, in that
+  cell or a neighbour) lies in the ego's corridor: the path through the predicted waypoints
+  (straight on beyond them), ``corridor_half_width_m`` to either side, from the front bumper to a
+  look-ahead of ``margin_m`` + the braking distance at ``decel_mps2`` (TransFuser++'s expert:
+  braking distance + 2.5 m). Without the confirmation the head's priors stop the car: standing at
+  a junction it predicts a car just ahead (in training a standstill at a green light meant one),
+  and the BEV's obstacle channel holds the light heads hanging over the lane; or
 - the light probability is above ``light_threshold``; that also holds back the creep rule (which
   then reports ``creep_blocked``), as TransFuser's LiDAR box does.
 
@@ -18,9 +22,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
-from metdrive_sumo.sensors.bev import BevConfig, occupancy_cell_centres
+from metdrive_sumo.sensors.bev import OCCUPANCY_DOWNSAMPLE, BevConfig, occupancy_cell_centres
 from metdrive_sumo.sensors.lidar import LidarConfig
 
 
@@ -32,6 +37,8 @@ class SafetyConfig:
     margin_m: float = 2.5  # beyond the braking distance, from the front bumper
     decel_mps2: float = 3.0  # for the braking distance
     sample_step_m: float = 0.5  # corridor centre-line spacing
+    confirm_min_height_m: float = 0.3  # LiDAR returns that confirm a predicted actor: above the kerbs ...
+    confirm_max_height_m: float = 2.0  # ... and below the light heads
 
 
 def corridor_mask(waypoints_ego: np.ndarray, speed_mps: float, ego_length_m: float, lidar: LidarConfig,
@@ -57,7 +64,24 @@ def corridor_mask(waypoints_ego: np.ndarray, speed_mps: float, ego_length_m: flo
     return distance <= config.corridor_half_width_m
 
 
+def lidar_evidence(points_xyzi: np.ndarray, lidar: LidarConfig, bev: BevConfig,
+                   config: SafetyConfig = SafetyConfig()) -> np.ndarray:
+    """(rows, cols) bool over the occupancy grid: the cells (and their neighbours) holding sensor-frame
+    LiDAR returns at road-user height."""
+    _, rows, cols = bev.shape
+    rows, cols, cell_size_m = rows // OCCUPANCY_DOWNSAMPLE, cols // OCCUPANCY_DOWNSAMPLE, OCCUPANCY_DOWNSAMPLE / bev.pixels_per_m
+    height_m = points_xyzi[:, 2] + lidar.mount_z_m
+    keep = (height_m > config.confirm_min_height_m) & (height_m < config.confirm_max_height_m)
+    row = np.floor((bev.forward_m - points_xyzi[keep, 0]) / cell_size_m).astype(np.int64)
+    col = np.floor((bev.half_width_m - points_xyzi[keep, 1]) / cell_size_m).astype(np.int64)
+    inside = (row >= 0) & (row < rows) & (col >= 0) & (col < cols)
+    grid = np.zeros((rows, cols), np.uint8)
+    grid[row[inside], col[inside]] = 1
+    return cv2.dilate(grid, np.ones((3, 3), np.uint8)).astype(bool)
+
+
 def obstacle_in_corridor(occupancy_probability: np.ndarray, corridor: np.ndarray,
-                         config: SafetyConfig = SafetyConfig()) -> bool:
-    """True if a predicted occupied cell lies in the corridor."""
-    return bool((occupancy_probability[corridor] > config.occupancy_threshold).any())
+                         evidence: np.ndarray | None = None, config: SafetyConfig = SafetyConfig()) -> bool:
+    """True if a predicted occupied cell lies in the corridor (and, given ``evidence``, is confirmed)."""
+    occupied = (occupancy_probability > config.occupancy_threshold) & corridor
+    return bool((occupied if evidence is None else occupied & evidence).any())

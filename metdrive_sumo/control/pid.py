@@ -12,8 +12,12 @@ y left, metres, ``waypoint_dt_s`` apart):
 - creep: after ``stuck_time_s`` (55 s, TransFuser's 1100 frames at 20 Hz) below 0.1 m/s, the
   desired speed is forced to 4 m/s for ``creep_time_s`` (1.5 s), unless ``way_ahead_occupied``
   (TransFuser's LiDAR safety box): then it brakes and the stopped timer restarts (wait it out).
-- ``must_stop`` (the agent's safety rules) brakes fully, except while creeping: the creep rule is
-  what ends a standoff, so only ``way_ahead_occupied`` holds it back.
+- ``must_stop`` (the agent's safety rules) brakes fully, except during a creep that began while it
+  held: the creep rule is what ends a standoff, so only ``way_ahead_occupied`` holds that one back.
+- ``way_clear`` (the safety rules see nothing ahead and no light to stop for) starts the creep after
+  ``clear_stuck_time_s`` (2 s) stopped instead of 55 s: the network's own waypoints tend to stay at a
+  standstill once stopped (the METDrive paper's halt at a green light). Such a creep gives way to
+  ``must_stop`` as soon as it holds.
 
 Both PIDs take an integral as the mean of the last 20 errors and a derivative as the last
 difference, per call: their gains assume TransFuser's 10 Hz policy rate. Non-finite waypoints
@@ -67,6 +71,7 @@ class ControllerConfig:
     standing_speed_mps: float = 0.01  # below: no steering error is fed to the turn PID
     stopped_speed_mps: float = 0.1  # below: the stopped timer runs
     stuck_time_s: float = 55.0
+    clear_stuck_time_s: float = 2.0  # with way_clear
     creep_time_s: float = 1.5
     creep_speed_mps: float = 4.0
 
@@ -85,6 +90,7 @@ class ControllerState:
         self.speed = PIDController(c.speed_kp, c.speed_ki, c.speed_kd, c.pid_window)
         self.stopped_s = 0.0
         self.creep_left_s = 0.0
+        self.creep_overrides_stop = False  # the running creep began while must_stop held
 
 
 @dataclass(frozen=True)
@@ -103,7 +109,8 @@ FULL_BRAKE = Control(steer=0.0, throttle=0.0, brake=1.0)
 
 
 def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: ControllerState,
-                         way_ahead_occupied: bool = False, must_stop: bool = False) -> ControlResult:
+                         way_ahead_occupied: bool = False, must_stop: bool = False,
+                         way_clear: bool = False) -> ControlResult:
     """Follow (K >= 2, 2) ego-frame waypoints (array or tensor) at the measured ``speed_mps``."""
     points = _as_points(waypoints_ego)
     if not math.isfinite(speed_mps):
@@ -111,10 +118,10 @@ def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: Control
     if not np.isfinite(points).all():
         return ControlResult(FULL_BRAKE, 0.0, non_finite_waypoints=True)
     c = state.config
-    if state.creep_left_s <= 0.0 and state.stopped_s >= c.stuck_time_s:
-        state.creep_left_s, state.stopped_s = c.creep_time_s, 0.0
+    if state.creep_left_s <= 0.0 and state.stopped_s >= (c.clear_stuck_time_s if way_clear else c.stuck_time_s):
+        state.creep_left_s, state.stopped_s, state.creep_overrides_stop = c.creep_time_s, 0.0, must_stop
     creeping = state.creep_left_s > 0.0
-    creep_blocked = creeping and way_ahead_occupied
+    creep_blocked = creeping and (way_ahead_occupied or (must_stop and not state.creep_overrides_stop))
     if creep_blocked:
         state.creep_left_s, creeping = 0.0, False
 
