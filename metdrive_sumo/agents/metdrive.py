@@ -166,8 +166,9 @@ class MetDriveAgent:
     def _safety_rules(self, outputs: dict[str, torch.Tensor], waypoints: np.ndarray, ego: EgoState,
                       lidar_xyzi: np.ndarray) -> tuple[bool, bool, bool]:
         """(a light to stop for, an obstacle in the corridor, the way clear to start off) as the auxiliary
-        heads predict them; the way is clear only for a model with both heads, up to the look-ahead of
-        the creep speed."""
+        heads predict them; the way is clear only for a model with both heads. Standing, the corridor
+        runs straight on for the margin only: the standing waypoints do not show the turn, and a
+        creep that meets an obstacle brakes for it."""
         if not self.safety or not np.isfinite(waypoints).all():
             return False, False, False
         c = self.safety_config
@@ -175,13 +176,8 @@ class MetDriveAgent:
         if "occupancy" not in outputs:
             return light_stop, False, False
         lidar, bev = self.rig_config.lidar, self.rig_config.bev
-        occupancy, evidence = outputs["occupancy"][0, 0].numpy(), lidar_evidence(lidar_xyzi, lidar, bev, c)
-
-        def blocked(speed_mps: float) -> bool:
-            corridor = corridor_mask(waypoints, speed_mps, ego.length_m, lidar, bev, c)
-            return obstacle_in_corridor(occupancy, corridor, evidence, c)
-
-        obstacle = blocked(ego.speed_mps)
-        start_speed_mps = max(ego.speed_mps, self.controller_config.creep_speed_mps)
-        clear = "light" in outputs and not light_stop and not obstacle and not blocked(start_speed_mps)
+        corridor = corridor_mask(waypoints, ego.speed_mps, ego.length_m, lidar, bev, c)
+        obstacle = obstacle_in_corridor(outputs["occupancy"][0, 0].numpy(), corridor,
+                                        lidar_evidence(lidar_xyzi, lidar, bev, c), c)
+        clear = "light" in outputs and not light_stop and not obstacle
         return light_stop, obstacle, clear

@@ -6,7 +6,7 @@ ahead. The controller brakes fully when
 
 - an occupied cell (probability above ``occupancy_threshold``) that LiDAR returns at road-user
   height confirm (``confirm_min_height_m`` to ``confirm_max_height_m`` above the ground, in that
-  cell or a neighbour) lies in the ego's corridor: the path through the predicted waypoints
+  cell or the one before or behind it) lies in the ego's corridor: the path through the predicted waypoints
   (straight on beyond them), ``corridor_half_width_m`` to either side, from the front bumper to a
   look-ahead of ``margin_m`` + the braking distance at ``decel_mps2`` (TransFuser++'s expert:
   braking distance + 2.5 m). Without the confirmation the head's priors stop the car: standing at
@@ -66,8 +66,9 @@ def corridor_mask(waypoints_ego: np.ndarray, speed_mps: float, ego_length_m: flo
 
 def lidar_evidence(points_xyzi: np.ndarray, lidar: LidarConfig, bev: BevConfig,
                    config: SafetyConfig = SafetyConfig()) -> np.ndarray:
-    """(rows, cols) bool over the occupancy grid: the cells (and their neighbours) holding sensor-frame
-    LiDAR returns at road-user height."""
+    """(rows, cols) bool over the occupancy grid: the cells holding sensor-frame LiDAR returns at
+    road-user height, and the cells just before and behind them (a car's returns lie on its near
+    face). Not sideways: a light pole at the kerb must not confirm a phantom in the lane."""
     _, rows, cols = bev.shape
     rows, cols, cell_size_m = rows // OCCUPANCY_DOWNSAMPLE, cols // OCCUPANCY_DOWNSAMPLE, OCCUPANCY_DOWNSAMPLE / bev.pixels_per_m
     height_m = points_xyzi[:, 2] + lidar.mount_z_m
@@ -77,7 +78,7 @@ def lidar_evidence(points_xyzi: np.ndarray, lidar: LidarConfig, bev: BevConfig,
     inside = (row >= 0) & (row < rows) & (col >= 0) & (col < cols)
     grid = np.zeros((rows, cols), np.uint8)
     grid[row[inside], col[inside]] = 1
-    return cv2.dilate(grid, np.ones((3, 3), np.uint8)).astype(bool)
+    return cv2.dilate(grid, np.ones((3, 1), np.uint8)).astype(bool)  # a cell forward or back, never sideways
 
 
 def obstacle_in_corridor(occupancy_probability: np.ndarray, corridor: np.ndarray,
