@@ -128,6 +128,8 @@ def test_registry_names_the_learned_agents_and_their_shipped_checkpoints() -> No
         assert make_agent(name).config.variant == name
     with pytest.raises(ValueError, match="no checkpoint"):
         default_checkpoint("expert")
+    experiment = make_agent("metdrive", default_checkpoint("metdrive").with_name("metdrive-lite-aux.pt"))
+    assert experiment.model.aux_output_keys == ("occupancy_logits", "light_logits")  # the safety rules' inputs
 
 
 def test_creep_safety_box_sees_only_points_just_ahead_above_the_ground() -> None:
