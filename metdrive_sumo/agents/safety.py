@@ -70,11 +70,10 @@ def lidar_evidence(points_xyzi: np.ndarray, lidar: LidarConfig, bev: BevConfig,
     road-user height, and the cells just before and behind them (a car's returns lie on its near
     face). Not sideways: a light pole at the kerb must not confirm a phantom in the lane."""
     _, rows, cols = bev.shape
-    rows, cols, cell_size_m = rows // OCCUPANCY_DOWNSAMPLE, cols // OCCUPANCY_DOWNSAMPLE, OCCUPANCY_DOWNSAMPLE / bev.pixels_per_m
+    rows, cols = rows // OCCUPANCY_DOWNSAMPLE, cols // OCCUPANCY_DOWNSAMPLE
     height_m = points_xyzi[:, 2] + lidar.mount_z_m
     keep = (height_m > config.confirm_min_height_m) & (height_m < config.confirm_max_height_m)
-    row = np.floor((bev.forward_m - points_xyzi[keep, 0]) / cell_size_m).astype(np.int64)
-    col = np.floor((bev.half_width_m - points_xyzi[keep, 1]) / cell_size_m).astype(np.int64)
+    row, col = (bev.pixel(points_xyzi[keep, :2]) // OCCUPANCY_DOWNSAMPLE).T  # BEV pixel -> occupancy cell
     inside = (row >= 0) & (row < rows) & (col >= 0) & (col < cols)
     grid = np.zeros((rows, cols), np.uint8)
     grid[row[inside], col[inside]] = 1

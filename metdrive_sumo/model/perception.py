@@ -157,7 +157,6 @@ class PerceptionBranch(nn.Module):
         speed = None if speed_mps is None else speed_mps / self.speed_scale_mps
         x_image = self.image_encoder.stem((image - self.mean) / self.std)
         x_lidar = self.lidar_encoder.stem(bev)
-        lidar_skip = x_lidar
         for index, (image_stage, lidar_stage) in enumerate(zip(self.image_encoder.stages, self.lidar_encoder.stages)):
             x_image, x_lidar = image_stage(x_image), lidar_stage(x_lidar)
             if index >= self.first_fused_stage:
