@@ -49,6 +49,7 @@ def _write(path: Path, text: str) -> Path:
     (("--net", "town02", "--route-length", "-5"), "must be positive"),
     (("--net", "town02", "--traffic", "rush"), "invalid choice"),
     (("--net", "town02", "--route-length", "1000000"), "route"),
+    (("--net", "town02", "--aim-index", "-1"), "aim_index must be >= 0"),
 ])
 def test_bad_input_gives_one_error_line_and_no_results(tmp_path: Path, args: tuple[str, ...], message: str) -> None:
     _write(tmp_path / "bad.net.xml", "<net><edge id='a'")

@@ -11,7 +11,7 @@ import pytest
 import torch
 
 from metdrive_sumo.agents.metdrive import MetDriveAgent, SafetyBox, way_ahead_occupied
-from metdrive_sumo.agents.registry import AGENTS, default_checkpoint, make_agent
+from metdrive_sumo.agents.registry import AGENTS, AgentSpec, default_checkpoint, make_agent
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, save_checkpoint
 from metdrive_sumo.sensors import LidarConfig
@@ -72,7 +72,7 @@ def restore_threads():
 
 @pytest.mark.parametrize("variant", ["metdrive", "transfuser"])
 def test_an_untrained_agent_drives_town02_with_finite_controls(tmp_path: Path, variant: str) -> None:
-    agent = make_agent(variant, write_checkpoint(tmp_path / "untrained.pt", variant))
+    agent = make_agent(AgentSpec(variant, write_checkpoint(tmp_path / "untrained.pt", variant)))
     assert agent.name == variant and torch.get_num_threads() == 1
     controls = drive(agent, seconds=3.0)
     assert len(controls) >= 55  # 0.05 s steps
@@ -95,21 +95,21 @@ def test_nan_network_output_brakes_fully_and_is_counted(tmp_path: Path, caplog: 
 
 def test_bad_checkpoints_give_one_clear_error(tmp_path: Path) -> None:
     with pytest.raises(CheckpointError, match="checkpoint not found"):
-        make_agent("metdrive", tmp_path / "missing.pt")
+        make_agent(AgentSpec("metdrive", tmp_path / "missing.pt"))
     corrupt = tmp_path / "corrupt.pt"
     corrupt.write_bytes(write_checkpoint(tmp_path / "good.pt").read_bytes()[:5000])
     with pytest.raises(CheckpointError, match="truncated or corrupt"):
-        make_agent("metdrive", corrupt)
+        make_agent(AgentSpec("metdrive", corrupt))
     with pytest.raises(CheckpointError, match="carries no input spec"):
-        make_agent("metdrive", write_checkpoint(tmp_path / "no-spec.pt", spec=None))
+        make_agent(AgentSpec("metdrive", write_checkpoint(tmp_path / "no-spec.pt", spec=None)))
     with pytest.raises(CheckpointError, match="sensor preset 'paper'"):
-        make_agent("transfuser", write_checkpoint(tmp_path / "paper-rig.pt", spec=InputSpec(sensor_preset="paper")))
+        make_agent(AgentSpec("transfuser", write_checkpoint(tmp_path / "paper-rig.pt", spec=InputSpec(sensor_preset="paper"))))
     with pytest.raises(CheckpointError, match="bad input spec"):
-        make_agent("metdrive", _bad_spec_checkpoint(tmp_path))
+        make_agent(AgentSpec("metdrive", _bad_spec_checkpoint(tmp_path)))
     with pytest.raises(ValueError, match="takes no checkpoint"):
-        make_agent("expert", tmp_path / "good.pt")
+        make_agent(AgentSpec("expert", tmp_path / "good.pt"))
     with pytest.raises(ValueError, match="unknown agent"):
-        make_agent("autopilot")
+        make_agent(AgentSpec("autopilot"))
 
 
 def _bad_spec_checkpoint(tmp_path: Path) -> Path:
@@ -125,10 +125,10 @@ def test_registry_names_the_learned_agents_and_their_shipped_checkpoints() -> No
     assert default_checkpoint("metdrive").name == "metdrive-lite.pt"
     assert default_checkpoint("transfuser").parts[-2:] == ("checkpoints", "transfuser-lite.pt")
     for name in ("metdrive", "transfuser"):  # both ship, and load as their variant
-        assert make_agent(name).config.variant == name
+        assert make_agent(AgentSpec(name)).config.variant == name
     with pytest.raises(ValueError, match="no checkpoint"):
         default_checkpoint("expert")
-    experiment = make_agent("metdrive", default_checkpoint("metdrive").with_name("metdrive-lite-aux.pt"))
+    experiment = make_agent(AgentSpec("metdrive", default_checkpoint("metdrive").with_name("metdrive-lite-aux.pt")))
     assert experiment.model.aux_output_keys == ("occupancy_logits", "light_logits")  # the safety rules' inputs
 
 

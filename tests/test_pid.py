@@ -46,6 +46,16 @@ def test_left_curve_steers_left_and_right_curve_right() -> None:
     assert left.steer == pytest.approx(-right.steer)
 
 
+def test_aim_index_picks_the_point_the_turn_pid_aims_at() -> None:
+    waypoints = np.array([[2.0, 0.0], [4.0, 2.0], [6.0, 4.0], [8.0, 6.0]])
+    for aim_index, aim in ((0.5, (3.0, 1.0)), (1.0, (4.0, 2.0)), (9.0, (8.0, 6.0))):  # past the end: the last
+        config = ControllerConfig(turn_kp=1.0, turn_ki=0.0, turn_kd=0.0, aim_index=aim_index)
+        steer = waypoints_to_control(waypoints, 2.0, ControllerState(config)).control.steer
+        assert steer == pytest.approx(math.degrees(math.atan2(aim[1], aim[0])) / 90.0)
+    with pytest.raises(ValueError, match="aim_index"):
+        ControllerConfig(aim_index=-0.5)
+
+
 def test_stopped_waypoints_brake() -> None:
     result = waypoints_to_control(np.zeros((4, 2)), 2.0, ControllerState())
     assert result.control.brake == 1.0 and result.control.throttle == 0.0

@@ -107,7 +107,8 @@ class MetDriveAgent:
     """
 
     def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0,
-                 safety: bool = True, safety_config: SafetyConfig = SafetyConfig()) -> None:
+                 safety: bool = True, safety_config: SafetyConfig = SafetyConfig(),
+                 aim_index: float = ControllerConfig.aim_index) -> None:
         self.name = name
         self.checkpoint = Path(checkpoint)
         self.model, self.config, extra = load_checkpoint(self.checkpoint)
@@ -117,7 +118,7 @@ class MetDriveAgent:
         except ValueError as error:
             raise CheckpointError(f"checkpoint {self.checkpoint}: {error}") from error
         self.controller_config = ControllerConfig(step_dt_s=self.spec.policy_dt_s,
-                                                  waypoint_dt_s=self.config.waypoint_dt_s)
+                                                  waypoint_dt_s=self.config.waypoint_dt_s, aim_index=aim_index)
         if threads is not None:
             torch.set_num_threads(threads)
         self.seed = seed

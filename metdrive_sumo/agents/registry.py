@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 from metdrive_sumo.agents.base import Agent
+from metdrive_sumo.control.pid import ControllerConfig
 
 CHECKPOINT_DIR = Path(__file__).resolve().parents[2] / "checkpoints"
 DEFAULT_CHECKPOINTS = {"metdrive": "metdrive-lite.pt", "transfuser": "transfuser-lite.pt"}  # learned agents
@@ -19,21 +21,30 @@ def default_checkpoint(name: str) -> Path:
     return CHECKPOINT_DIR / DEFAULT_CHECKPOINTS[name]
 
 
-def make_agent(name: str, checkpoint: str | Path | None = None, safety: bool = True) -> Agent:
-    """A fresh agent for one episode; learned agents load ``checkpoint`` (default: the shipped one)
-    and, with ``safety``, brake for what their auxiliary heads predict (agents.safety).
+@dataclass(frozen=True)
+class AgentSpec:
+    """Who drives, as plain picklable data: any worker process builds the agent from it."""
+
+    name: str = DEFAULT_AGENT
+    checkpoint: Path | None = None  # a learned agent's weights (None: the shipped ones)
+    safety: bool = True  # a learned agent brakes for what its auxiliary heads predict (agents.safety)
+    aim_index: float = ControllerConfig.aim_index  # where a learned agent's steering aims (control.pid)
+
+
+def make_agent(spec: AgentSpec) -> Agent:
+    """A fresh agent for one episode.
 
     A missing or corrupt checkpoint raises CheckpointError with one clear line.
     """
-    if name == "expert":
-        if checkpoint is not None:
+    if spec.name == "expert":
+        if spec.checkpoint is not None:
             raise ValueError("the expert agent takes no checkpoint")
         from metdrive_sumo.agents.expert import ExpertAgent
 
         return ExpertAgent()
-    if name in DEFAULT_CHECKPOINTS:
+    if spec.name in DEFAULT_CHECKPOINTS:
         from metdrive_sumo.agents.metdrive import MetDriveAgent
 
-        return MetDriveAgent(checkpoint if checkpoint is not None else default_checkpoint(name), name=name,
-                             safety=safety)
-    raise ValueError(f"unknown agent {name!r} (known: {', '.join(AGENTS)})")
+        checkpoint = spec.checkpoint if spec.checkpoint is not None else default_checkpoint(spec.name)
+        return MetDriveAgent(checkpoint, name=spec.name, safety=spec.safety, aim_index=spec.aim_index)
+    raise ValueError(f"unknown agent {spec.name!r} (known: {', '.join(AGENTS)})")

@@ -6,9 +6,12 @@ y left, metres, ``waypoint_dt_s`` apart):
 - desired speed = ‖wp0 − wp1‖ / waypoint_dt_s (TransFuser: 2·‖wp0 − wp1‖ for 0.5 s);
 - brake if desired < 0.4 m/s or speed / desired > 1.1;
 - throttle = speed PID(clip(desired − speed, 0, 0.25)) clipped to [0, 0.75], 0 when braking;
-- aim = (wp0 + wp1) / 2, steer = turn PID(deg(atan2(aim_y, aim_x)) / 90) clipped to [−1, 1]; the
-  angle error is 0 when braking or standing (speed < 0.01 m/s) so the integral does not wind up.
-  Our y is left and ``Control.steer`` positive is left, so the angle keeps its sign.
+- aim = the point ``aim_index`` along the waypoints: TransFuser's (wp0 + wp1) / 2 by default
+  (``aim_index=0.5``; 1.0 is wp1). Aiming at wp1 raised the held-out DS of both shipped agents but
+  lowered METDrive's on training-town routes, within route-to-route noise (results/lite-checkpoints);
+- steer = turn PID(deg(atan2(aim_y, aim_x)) / 90) clipped to [−1, 1]; the angle error is 0 when
+  braking or standing (speed < 0.01 m/s) so the integral does not wind up. Our y is left and
+  ``Control.steer`` positive is left, so the angle keeps its sign.
 - creep: after ``stuck_time_s`` (55 s, TransFuser's 1100 frames at 20 Hz) below 0.1 m/s, the
   desired speed is forced to 4 m/s for ``creep_time_s`` (1.5 s), unless ``way_ahead_occupied``
   (TransFuser's LiDAR safety box): then it brakes and the stopped timer restarts (wait it out).
@@ -60,6 +63,7 @@ class ControllerConfig:
     turn_kp: float = 1.25
     turn_ki: float = 0.75
     turn_kd: float = 0.3
+    aim_index: float = 0.5  # fractional waypoint index the turn PID aims at
     speed_kp: float = 5.0
     speed_ki: float = 0.5
     speed_kd: float = 1.0
@@ -78,6 +82,8 @@ class ControllerConfig:
     def __post_init__(self) -> None:
         if self.step_dt_s <= 0 or self.waypoint_dt_s <= 0:
             raise ValueError("step_dt_s and waypoint_dt_s must be positive")
+        if self.aim_index < 0:
+            raise ValueError(f"aim_index must be >= 0, got {self.aim_index}")
 
 
 class ControllerState:
@@ -131,7 +137,7 @@ def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: Control
              or speed_mps / desired_mps > c.brake_ratio)
     delta_mps = min(max(desired_mps - speed_mps, 0.0), c.clip_delta_mps)
     throttle = min(max(state.speed.step(delta_mps), 0.0), c.max_throttle)
-    aim = (points[0] + points[1]) / 2.0
+    aim = _point_at(points, c.aim_index)
     angle = math.degrees(math.atan2(aim[1], aim[0])) / 90.0
     if brake or speed_mps < c.standing_speed_mps:
         angle = 0.0
@@ -142,6 +148,14 @@ def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: Control
     state.stopped_s = state.stopped_s + c.step_dt_s if speed_mps < c.stopped_speed_mps else 0.0
     control = Control(steer=steer, throttle=0.0 if brake else throttle, brake=1.0 if brake else 0.0)
     return ControlResult(control, desired_mps, creeping=creeping, creep_blocked=creep_blocked, safety_stop=safety_stop)
+
+
+def _point_at(points: np.ndarray, index: float) -> np.ndarray:
+    """The point a fractional ``index`` along a polyline of waypoints (clamped to the last)."""
+    low = min(int(index), len(points) - 1)
+    high = min(low + 1, len(points) - 1)
+    fraction = min(index - low, 1.0)
+    return points[low] + fraction * (points[high] - points[low])
 
 
 def _as_points(waypoints_ego: object) -> np.ndarray:

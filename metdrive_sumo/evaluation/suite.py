@@ -11,6 +11,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from pathlib import Path
 from typing import Callable, Iterable
 
+from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.evaluation.results import append_record, read_results, write_text_atomic
 from metdrive_sumo.evaluation.scoring import global_record
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
@@ -28,18 +29,15 @@ def random_route_jobs(nets: Iterable[str], routes_per_net: int, route_length_m: 
     return jobs
 
 
-def _run_job(job: RouteJob, agent_name: str, checkpoint: Path | None, safety: bool) -> RouteRecord:
-    from metdrive_sumo.agents.registry import make_agent
-
-    return run_route(job, make_agent(agent_name, checkpoint, safety))
+def _run_job(job: RouteJob, agent: AgentSpec) -> RouteRecord:
+    return run_route(job, make_agent(agent))
 
 
-def run_jobs(jobs: list[RouteJob], agent_name: str, out_dir: Path, workers: int = 2,
+def run_jobs(jobs: list[RouteJob], agent: AgentSpec, out_dir: Path, workers: int = 2,
              on_record: Callable[[RouteJob, RouteRecord], None] = lambda job, record: None,
-             group: Callable[[RouteJob], str] = lambda job: net_label(job.net),
-             checkpoint: Path | None = None, safety: bool = True) -> dict[str, Path]:
-    """Run every job; one results file per group (default: per net), returned by group name.
-    ``safety=False`` turns a learned agent's safety rules off (agents.safety)."""
+             group: Callable[[RouteJob], str] = lambda job: net_label(job.net)) -> dict[str, Path]:
+    """Run every job with a fresh ``agent`` each; one results file per group (default: per net),
+    returned by group name."""
     totals: dict[str, int] = {}
     for job in jobs:
         totals[group(job)] = totals.get(group(job), 0) + 1
@@ -48,7 +46,7 @@ def run_jobs(jobs: list[RouteJob], agent_name: str, out_dir: Path, workers: int 
         path.unlink(missing_ok=True)  # a new run starts a new results file
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=workers, mp_context=context, max_tasks_per_child=1) as pool:
-        pending: dict[Future[RouteRecord], RouteJob] = {pool.submit(_run_job, job, agent_name, checkpoint, safety): job
+        pending: dict[Future[RouteRecord], RouteJob] = {pool.submit(_run_job, job, agent): job
                                                     for job in jobs}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
