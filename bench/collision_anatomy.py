@@ -1,0 +1,131 @@
+"""Where an agent's collisions happen: lane offset and the other actor's heading, per collision.
+
+For each seeded route (the jobs `eval --nets NET --seed S` runs), every collision is printed with
+the ego's speed and its signed offset from the route's centre line (+ left, metres), and the other
+actor's heading relative to the ego's and its speed. Per route it also prints the lateral sway: the
+share of moving frames (over 1 m/s) more than 1 m off the centre line. The tally at the end counts
+vehicle collisions with the ego more than 0.75 m left of its lane centre, those with actors heading
+the other way (over 120°), and collisions with static obstacles more than 0.75 m right of it.
+
+    python bench/collision_anatomy.py --net town02 --routes 1 3 5 6 --seed 1000 [--agent metdrive]
+        [--checkpoint PT] [--aim-index I] [--workers 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from metdrive_sumo.agents.registry import AGENTS, AgentSpec, make_agent
+from metdrive_sumo.control.pid import ControllerConfig
+from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
+from metdrive_sumo.evaluation.runner import RouteJob, run_route
+from metdrive_sumo.types import Control, Route, Snapshot
+from metdrive_sumo.world.sumo import SumoWorld
+
+OFF_LANE_M = 0.75  # a collision this far off the lane centre counts as a lateral one
+SWAY_M = 1.0
+ONCOMING_DEG = 120.0
+
+
+@dataclass(frozen=True)
+class Collision:
+    time_s: float
+    key: str
+    other_id: str
+    ego_speed_mps: float
+    offset_m: float  # the ego's signed offset from the route's centre line, + left
+    relative_heading_deg: float | None  # the other actor's heading minus the ego's; None for static obstacles
+    other_speed_mps: float | None
+
+
+def centre_offset_m(route: Route, snapshot: Snapshot) -> float:
+    """The ego's signed distance from the route's centre line at its route index (+ left)."""
+    point, heading = route.points_xy_m[snapshot.route_index], route.heading_rad[snapshot.route_index]
+    dx, dy = snapshot.ego.x_m - point[0], snapshot.ego.y_m - point[1]
+    return float(-dx * math.sin(heading) + dy * math.cos(heading))
+
+
+class Anatomy:
+    """A loop callback that keeps each collision's circumstances and the moving frames' offsets."""
+
+    def __init__(self) -> None:
+        self.collisions: list[Collision] = []
+        self.moving_offsets_m: list[float] = []
+
+    def on_start(self, job: RouteJob, world: SumoWorld) -> None:
+        self.route: Route = world.route
+
+    def on_step(self, snapshot: Snapshot, control: Control, infractions: list[Infraction]) -> None:
+        offset_m = centre_offset_m(self.route, snapshot)
+        if snapshot.ego.speed_mps > 1.0:
+            self.moving_offsets_m.append(offset_m)
+        for infraction in infractions:
+            if infraction.key.startswith("collisions"):
+                self.collisions.append(self._collision(snapshot, infraction, offset_m))
+
+    def on_end(self, record: RouteRecord) -> None:
+        pass
+
+    @staticmethod
+    def _collision(snapshot: Snapshot, infraction: Infraction, offset_m: float) -> Collision:
+        actors = snapshot.actors
+        heading_deg = speed_mps = None
+        if infraction.other_id in actors.ids:
+            k = actors.ids.index(infraction.other_id)
+            relative = math.degrees(actors.heading_rad[k] - snapshot.ego.heading_rad)
+            heading_deg, speed_mps = (relative + 180.0) % 360.0 - 180.0, float(actors.speed_mps[k])
+        return Collision(snapshot.time_s, infraction.key, infraction.other_id, snapshot.ego.speed_mps, offset_m,
+                         heading_deg, speed_mps)
+
+
+def anatomy_of(job: RouteJob, spec: AgentSpec) -> tuple[str, float, list[Collision]]:
+    """(route id, sway share, collisions) of one route, run in this process."""
+    anatomy = Anatomy()
+    run_route(job, make_agent(spec), [anatomy])
+    offsets = np.abs(np.array(anatomy.moving_offsets_m))
+    return job.route_id, float(np.mean(offsets > SWAY_M)) if len(offsets) else 0.0, anatomy.collisions
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--net", required=True)
+    parser.add_argument("--routes", type=int, nargs="+", required=True, help="route indices i (seed S+i)")
+    parser.add_argument("--seed", type=int, default=1000)
+    parser.add_argument("--agent", default="metdrive", choices=AGENTS)
+    parser.add_argument("--checkpoint", type=Path)
+    parser.add_argument("--no-safety", dest="safety", action="store_false")
+    parser.add_argument("--aim-index", type=float, default=ControllerConfig.aim_index)
+    parser.add_argument("--workers", type=int, default=2)
+    args = parser.parse_args()
+    spec = AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index)
+    jobs = [RouteJob(net=args.net, seed=args.seed + i, route_id=f"{args.net}-{i}", index=i) for i in args.routes]
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(args.workers, mp_context=context, max_tasks_per_child=1) as pool:
+        results = list(pool.map(anatomy_of, jobs, [spec] * len(jobs)))
+    everything = [c for _, _, collisions in results for c in collisions]
+    for route_id, sway, collisions in results:
+        print(f"{route_id}: {len(collisions)} collisions, {sway:.0%} of moving frames > {SWAY_M:.0f} m off centre")
+        for c in collisions:
+            other = ("static" if c.relative_heading_deg is None
+                     else f"heading {c.relative_heading_deg:+4.0f} deg at {c.other_speed_mps:4.1f} m/s")
+            print(f"  t={c.time_s:6.1f} s  {c.key:22s} {c.other_id:14s} ego {c.ego_speed_mps:4.1f} m/s "
+                  f"offset {c.offset_m:+5.2f} m  other: {other}")
+    vehicles = [c for c in everything if c.key == "collisions_vehicle"]
+    layout = [c for c in everything if c.key == "collisions_layout"]
+    print(f"vehicle collisions: {len(vehicles)}; ego > {OFF_LANE_M} m left of centre: "
+          f"{sum(c.offset_m > OFF_LANE_M for c in vehicles)}; other heading the other way: "
+          f"{sum(c.relative_heading_deg is not None and abs(c.relative_heading_deg) > ONCOMING_DEG for c in vehicles)}")
+    print(f"static-obstacle collisions: {len(layout)}; ego > {OFF_LANE_M} m right of centre: "
+          f"{sum(c.offset_m < -OFF_LANE_M for c in layout)}")
+    print(f"pedestrian collisions: {sum(c.key == 'collisions_pedestrian' for c in everything)}")
+
+
+if __name__ == "__main__":
+    main()
