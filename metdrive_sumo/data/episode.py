@@ -127,17 +127,20 @@ class Episode:
 
     def bev(self, frame: int) -> np.ndarray:
         """(C, H, W) float32 BEV of a frame, exactly as the rig computed it in the loop."""
-        s, lidar = self.states[frame], self.rig.lidar
-        target = to_ego_frame(s[[COLUMNS["target_x_m"], COLUMNS["target_y_m"]]], s[COLUMNS["x_m"]], s[COLUMNS["y_m"]],
-                              s[COLUMNS["heading_rad"]]) - (lidar.mount_x_m, lidar.mount_y_m)
-        return lidar_to_bev(self.lidar_xyzi[frame], self.rig.bev, target)
+        target_world = self.states[frame, [COLUMNS["target_x_m"], COLUMNS["target_y_m"]]]
+        return lidar_to_bev(self.lidar_xyzi[frame], self.rig.bev, self._lidar_frame_xy(frame, target_world))
 
     def occupancy(self, frame: int) -> np.ndarray:
         """(rows, cols) uint8 ground-truth occupancy of the other actors on the BEV's extent (box_occupancy)."""
-        s, lidar, boxes = self.states[frame], self.rig.lidar, self.actor_boxes[frame]
-        heading = s[COLUMNS["heading_rad"]]
-        xy = to_ego_frame(boxes[:, :2], s[COLUMNS["x_m"]], s[COLUMNS["y_m"]], heading) - (lidar.mount_x_m, lidar.mount_y_m)
+        boxes, heading = self.actor_boxes[frame], self.states[frame, COLUMNS["heading_rad"]]
+        xy = self._lidar_frame_xy(frame, boxes[:, :2])
         return box_occupancy(np.column_stack([xy, boxes[:, 2] - heading, boxes[:, 3:5]]), self.rig.bev)
+
+    def _lidar_frame_xy(self, frame: int, world_xy_m: np.ndarray) -> np.ndarray:
+        """World points (..., 2) in the LiDAR frame of a frame's ego pose (x forward, y left)."""
+        s, lidar = self.states[frame], self.rig.lidar
+        ego_xy = to_ego_frame(world_xy_m, s[COLUMNS["x_m"]], s[COLUMNS["y_m"]], s[COLUMNS["heading_rad"]])
+        return ego_xy - (lidar.mount_x_m, lidar.mount_y_m)
 
 
 def read_episode(path: str | Path) -> Episode:
