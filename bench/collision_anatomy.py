@@ -18,14 +18,15 @@ import math
 import multiprocessing
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from metdrive_sumo.agents.registry import AGENTS, AgentSpec, make_agent
-from metdrive_sumo.control.pid import ControllerConfig
+from metdrive_sumo.agents.registry import AgentSpec, make_agent
+from metdrive_sumo.cli import add_agent_options, agent_spec
+from metdrive_sumo.data.features import to_ego_frame
 from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
+from metdrive_sumo.evaluation.suite import random_route_jobs
 from metdrive_sumo.types import Control, Route, Snapshot
 from metdrive_sumo.world.sumo import SumoWorld
 
@@ -47,9 +48,8 @@ class Collision:
 
 def centre_offset_m(route: Route, snapshot: Snapshot) -> float:
     """The ego's signed distance from the route's centre line at its route index (+ left)."""
-    point, heading = route.points_xy_m[snapshot.route_index], route.heading_rad[snapshot.route_index]
-    dx, dy = snapshot.ego.x_m - point[0], snapshot.ego.y_m - point[1]
-    return float(-dx * math.sin(heading) + dy * math.cos(heading))
+    (x_m, y_m), heading_rad = route.points_xy_m[snapshot.route_index], route.heading_rad[snapshot.route_index]
+    return float(to_ego_frame(np.array([snapshot.ego.x_m, snapshot.ego.y_m]), x_m, y_m, heading_rad)[1])
 
 
 class Anatomy:
@@ -98,14 +98,12 @@ def main() -> None:
     parser.add_argument("--net", required=True)
     parser.add_argument("--routes", type=int, nargs="+", required=True, help="route indices i (seed S+i)")
     parser.add_argument("--seed", type=int, default=1000)
-    parser.add_argument("--agent", default="metdrive", choices=AGENTS)
-    parser.add_argument("--checkpoint", type=Path)
-    parser.add_argument("--no-safety", dest="safety", action="store_false")
-    parser.add_argument("--aim-index", type=float, default=ControllerConfig.aim_index)
+    add_agent_options(parser)
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
-    spec = AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index)
-    jobs = [RouteJob(net=args.net, seed=args.seed + i, route_id=f"{args.net}-{i}", index=i) for i in args.routes]
+    spec = agent_spec(args)
+    jobs = [job for job in random_route_jobs([args.net], max(args.routes) + 1, 1000.0, "dense", args.seed)
+            if job.index in args.routes]  # exactly the jobs `eval` runs
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(args.workers, mp_context=context, max_tasks_per_child=1) as pool:
         results = list(pool.map(anatomy_of, jobs, [spec] * len(jobs)))

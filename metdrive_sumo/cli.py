@@ -12,7 +12,6 @@ from rich.console import Console
 from rich.table import Table
 
 from metdrive_sumo.agents.registry import AGENTS, DEFAULT_AGENT, AgentSpec
-from metdrive_sumo.control.pid import ControllerConfig
 from metdrive_sumo.data.features import HISTORY_CONTROLS
 from metdrive_sumo.model.config import VARIANTS
 from metdrive_sumo.model.presets import PRESETS
@@ -44,19 +43,19 @@ def _positive_float(text: str) -> float:
     return value
 
 
-def _add_agent_options(parser: argparse.ArgumentParser) -> None:
-    """Who drives (`run` and `eval`): the options an AgentSpec is made of."""
+def add_agent_options(parser: argparse.ArgumentParser) -> None:
+    """Who drives (`run`, `eval` and the bench tools): the options an AgentSpec is made of."""
     parser.add_argument("--agent", default=DEFAULT_AGENT, choices=AGENTS,
                         help="who drives (default: METDrive with the shipped checkpoint)")
     parser.add_argument("--checkpoint", type=Path, help="weights of a learned agent (default: the shipped one)")
     parser.add_argument("--no-safety", dest="safety", action="store_false",
                         help="a learned agent ignores what its auxiliary heads predict (no safety brake)")
-    parser.add_argument("--aim-index", type=float, default=ControllerConfig.aim_index, metavar="I",
+    parser.add_argument("--aim-index", type=float, default=AgentSpec.aim_index, metavar="I",
                         help="the waypoint index a learned agent's steering aims at (default 0.5: TransFuser's "
                              "(wp0 + wp1) / 2; 1.0: wp1)")
 
 
-def _agent_spec(args: argparse.Namespace) -> AgentSpec:
+def agent_spec(args: argparse.Namespace) -> AgentSpec:
     return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index)
 
 
@@ -66,7 +65,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = commands.add_parser("run", help="drive one route and score it as the CARLA leaderboard")
     run.add_argument("--net", required=True, help="town name (see `nets list`) or a .net.xml / .xodr path")
-    _add_agent_options(run)
+    add_agent_options(run)
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M",
                      help="length of the random route in metres")
@@ -81,7 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate = commands.add_parser("eval", help="many seeded random routes per net, in parallel workers")
     evaluate.add_argument("--nets", nargs="+", metavar="NET", help="random routes on these nets")
     evaluate.add_argument("--scenario", type=Path, help="a route suite in TOML (scenarios/)")
-    _add_agent_options(evaluate)
+    add_agent_options(evaluate)
     evaluate.add_argument("--routes", type=int, default=10, help="routes per net")
     evaluate.add_argument("--route-length", type=_positive_float, default=1000.0, metavar="M")
     evaluate.add_argument("--traffic", choices=DENSITIES, default="dense")
@@ -173,7 +172,7 @@ def _run(args: argparse.Namespace) -> None:
 
     job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
                    traffic=args.traffic)
-    agent = make_agent(_agent_spec(args))
+    agent = make_agent(agent_spec(args))
     recorder = _recorder(args, agent)  # bad paths fail before the net loads
     context = prepare(job)
     out_path = (args.out or Path("runs") / f"{net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
@@ -236,7 +235,7 @@ def _eval(args: argparse.Namespace) -> None:
         group = lambda job: net_label(job.net)  # noqa: E731
     else:
         raise UsageError("eval needs --nets or --scenario")
-    spec = _agent_spec(args)
+    spec = agent_spec(args)
     make_agent(spec)  # a bad agent or checkpoint fails here, before any worker starts
     console.print(f"{len(jobs)} routes, agent {args.agent}, {args.workers} workers")
     paths = run_jobs(jobs, spec, args.out, args.workers, lambda job, record: _print_record(record), group)
