@@ -13,9 +13,10 @@ import numpy as np
 import pytest
 import sumolib
 
+from metdrive_sumo.data.features import to_ego_frame
 from metdrive_sumo.types import Command
 from metdrive_sumo.world.route import (RouteError, nearest_index, plan_route, random_route, route_lane_ids,
-                                       route_through, to_ego_frame)
+                                       route_through)
 
 BIN = Path(sys.executable).parent
 
@@ -192,8 +193,8 @@ def test_nearest_index_follows_the_hint_on_a_self_crossing_route(nets: dict[str,
 def test_to_ego_frame() -> None:
     ego = np.array([10.0, 5.0])
     points = np.array([[10.0, 7.0], [8.0, 5.0], [13.0, 5.0]])
-    np.testing.assert_allclose(to_ego_frame(points, ego, math.pi / 2), [[2, 0], [0, 2], [0, -3]], atol=1e-12)
-    np.testing.assert_allclose(to_ego_frame(points[0], ego, 0.0), [0, 2], atol=1e-12)
+    np.testing.assert_allclose(to_ego_frame(points, *ego, math.pi / 2), [[2, 0], [0, 2], [0, -3]], atol=1e-12)
+    np.testing.assert_allclose(to_ego_frame(points[0], *ego, 0.0), [0, 2], atol=1e-12)
 
 
 def test_route_lane_ids(nets: dict[str, sumolib.net.Net]) -> None:

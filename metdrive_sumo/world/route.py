@@ -363,13 +363,6 @@ def nearest_index(route: Route, xy_m: np.ndarray, hint_index: int, window_m: flo
     return lo + int(np.argmin(np.sum((near - np.asarray(xy_m, float)) ** 2, axis=1)))
 
 
-def to_ego_frame(points_xy_m: np.ndarray, ego_xy_m: np.ndarray, heading_rad: float) -> np.ndarray:
-    """World points (..., 2) in the ego frame: x forward, y left."""
-    d = np.asarray(points_xy_m, float) - np.asarray(ego_xy_m, float)
-    c, s = math.cos(heading_rad), math.sin(heading_rad)
-    return np.stack([d[..., 0] * c + d[..., 1] * s, d[..., 1] * c - d[..., 0] * s], axis=-1)
-
-
 def route_lane_ids(net: Net, route: Route) -> frozenset[str]:
     """Lanes counted as on route: every car lane of the route's edges and every car lane inside the
     junctions it crosses or ends at (SUMO may place the ego on any overlapping internal lane; CARLA does not
