@@ -127,6 +127,13 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--history-dropout", type=float, default=0.0, metavar="P",
                        help="zero the history's steer and throttle in this share of the training samples "
                             "(against copying past controls; default 0)")
+    train.add_argument("--viewpoint-shift", type=float, default=0.0, metavar="P",
+                       help="re-view this share of the training samples from a pose beside the recorded one, with "
+                            "labels that steer back (against drifting off the lane; default 0)")
+    train.add_argument("--viewpoint-lateral-m", type=float, metavar="M",
+                       help="the shifted poses lie up to this far left or right (default 1)")
+    train.add_argument("--viewpoint-yaw-deg", type=float, metavar="DEG",
+                       help="and are turned by up to this much (default 5)")
     train.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                        help="the history's steer/throttle: TransFuser's controller on the recorded path, as in the "
                             "closed loop (default), or the recorded ones")
@@ -145,6 +152,7 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--occupancy-weight", type=float, default=0.0, metavar="W", help="as `train --occupancy-weight`")
     pipeline.add_argument("--light-weight", type=float, default=0.0, metavar="W", help="as `train --light-weight`")
     pipeline.add_argument("--history-dropout", type=float, default=0.0, metavar="P", help="as `train --history-dropout`")
+    pipeline.add_argument("--viewpoint-shift", type=float, default=0.0, metavar="P", help="as `train --viewpoint-shift`")
     pipeline.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                           help="as `train --history-controls`")
     pipeline.add_argument("--dagger-rounds", type=int, default=0,
@@ -321,10 +329,12 @@ def _train(args: argparse.Namespace) -> None:
     from metdrive_sumo.training.train import TrainSettings, train_folder
 
     aux_weights = {"occupancy_weight": args.occupancy_weight, "light_weight": args.light_weight}
+    viewpoint_ranges = {"viewpoint_lateral_m": args.viewpoint_lateral_m, "viewpoint_yaw_deg": args.viewpoint_yaw_deg}
     settings = TrainSettings(preset=args.preset, variant=args.model, epochs=args.epochs, batch_size=args.batch_size,
                              lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
                              init_from=str(args.init) if args.init else "", eventful_weight=args.eventful_weight,
-                             history_dropout=args.history_dropout,
+                             history_dropout=args.history_dropout, viewpoint_shift=args.viewpoint_shift,
+                             **{key: value for key, value in viewpoint_ranges.items() if value is not None},
                              model_overrides={key: weight for key, weight in aux_weights.items() if weight})
     result = train_folder(args.data, args.out, settings, history_controls=args.history_controls, resume=args.resume,
                           threads=args.threads)
@@ -355,6 +365,7 @@ def _pipeline(args: argparse.Namespace) -> None:
                                   batch_size=32, lr=lr, val_fraction=0.1, seed=args.seed, threads=args.threads,
                                   resume=False, init=init, eventful_weight=args.eventful_weight,
                                   history_dropout=args.history_dropout, history_controls=args.history_controls,
+                                  viewpoint_shift=args.viewpoint_shift, viewpoint_lateral_m=None, viewpoint_yaw_deg=None,
                                   occupancy_weight=args.occupancy_weight, light_weight=args.light_weight))
         return out / "best.pt"
 

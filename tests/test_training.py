@@ -301,7 +301,7 @@ def test_pipeline_goes_from_an_empty_folder_to_an_installed_checkpoint(tmp_path:
 
     done = subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", "pipeline", "--out", "run", "--nets", "town02",
                            "--routes", "2", "--route-length", "100", "--epochs", "1", "--threads", "1", "--dagger-rounds", "1",
-                           "--install", "ck/tiny.pt"], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+                           "--viewpoint-shift", "0.5", "--install", "ck/tiny.pt"], cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     assert sorted(p.name for p in (tmp_path / "run" / "episodes").glob("*.mcap")) == [
         "dagger-s1000-town02-000.mcap", "dagger-s1000-town02-001.mcap", "town02-000.mcap", "town02-001.mcap"]
@@ -311,3 +311,4 @@ def test_pipeline_goes_from_an_empty_folder_to_an_installed_checkpoint(tmp_path:
     assert sorted(p.name for p in (tmp_path / "ck").iterdir()) == ["tiny.pt"]
     installed = MetDriveAgent(tmp_path / "ck" / "tiny.pt")
     assert installed.config.variant == "metdrive" and installed.spec.history_controls == "controller"
+    assert load_checkpoint(tmp_path / "ck" / "tiny.pt")[2]["settings"]["viewpoint_shift"] == 0.5

@@ -36,9 +36,11 @@ from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.model.losses import temporal_guidance_loss, waypoint_l1_loss
 from metdrive_sumo.model.metdrive import METDrive
 from metdrive_sumo.model.presets import model_config
+from metdrive_sumo.sensors import RigConfig
 from metdrive_sumo.training.data import TrainingData, collate, open_training_data, split_by_episode
 from metdrive_sumo.training.report import write_log_csv, write_loss_curve
 from metdrive_sumo.training.spec import INPUT_SPEC_KEY
+from metdrive_sumo.training.viewpoint import ViewpointShift, shift_viewpoints
 
 LAST, BEST, LOG_CSV, LOSS_PNG = "last.pt", "best.pt", "train_log.csv", "loss_curve.png"
 PLOT_EVERY_S = 30.0  # the loss curve (about 0.3 s to draw) is redrawn at most this often, and after the last epoch
@@ -63,8 +65,13 @@ class TrainSettings:
     init_from: str = ""  # a checkpoint whose weights start the run (fine-tuning); "" starts fresh
     eventful_weight: float = 0.0  # extra sampling weight of eventful samples (data.eventful); 0: a plain shuffle
     history_dropout: float = 0.0  # share of training samples whose history controls are zeroed (drop_history_controls)
+    viewpoint_shift: float = 0.0  # share of training samples re-viewed from a pose beside the recorded one (viewpoint)
+    viewpoint_lateral_m: float = 1.0
+    viewpoint_yaw_deg: float = 5.0
+    viewpoint_rejoin_m: float = 10.0
 
     def __post_init__(self) -> None:
+        _ = self.viewpoint  # ViewpointShift validates its fields
         if self.eventful_weight < 0:
             raise ValueError(f"eventful_weight must be >= 0, got {self.eventful_weight}")
         if not 0 <= self.history_dropout < 1:
@@ -75,6 +82,11 @@ class TrainSettings:
                 and 0 <= self.final_lr_fraction <= 1 and 0 <= self.warmup_fraction < 1):
             raise ValueError("need lr > 0, weight_decay >= 0, grad_clip_norm > 0, final_lr_fraction in [0, 1] "
                              "and warmup_fraction in [0, 1)")
+
+    @property
+    def viewpoint(self) -> ViewpointShift:
+        return ViewpointShift(self.viewpoint_shift, self.viewpoint_lateral_m, self.viewpoint_yaw_deg,
+                              self.viewpoint_rejoin_m)
 
     def to_dict(self) -> dict[str, Any]:
         values = dataclasses.asdict(self)
@@ -124,7 +136,7 @@ def train_folder(data_dir: str | Path, out_dir: str | Path, settings: TrainSetti
 def _train(data: TrainingData, out_dir: Path, settings: TrainSettings, resume: bool, workers: int,
            stop_after: int | None, console: Console, quiet: bool) -> TrainResult:
     config = model_config(settings.preset, settings.variant, **settings.model_overrides)
-    data.inputs.rig_config(config)  # the dataset's sensors must fit the model's inputs
+    rig = data.inputs.rig_config(config)  # the dataset's sensors must fit the model's inputs
     train_indices, val_indices = split_by_episode(data.episodes, settings.val_fraction, settings.seed)
     steps_per_epoch = len(train_indices) // settings.batch_size
     if steps_per_epoch == 0:
@@ -160,7 +172,7 @@ def _train(data: TrainingData, out_dir: Path, settings: TrainSettings, resume: b
             train_loader = DataLoader(Subset(data.samples, order.tolist()), batch_size=settings.batch_size,
                                       num_workers=workers, collate_fn=collate, drop_last=True)
             lr = scheduler.get_last_lr()[0]
-            metrics = _train_epoch(model, train_loader, optimizer, scheduler, settings,
+            metrics = _train_epoch(model, train_loader, optimizer, scheduler, settings, rig,
                                    lambda status: progress.update(task, advance=1, status=status))
             train_s = time.perf_counter() - started_s
             metrics |= evaluate(model, val_loader)
@@ -238,11 +250,12 @@ def drop_history_controls(batch: dict[str, torch.Tensor], probability: float) ->
 
 
 def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Optimizer,
-                 scheduler: torch.optim.lr_scheduler.LRScheduler, settings: TrainSettings,
+                 scheduler: torch.optim.lr_scheduler.LRScheduler, settings: TrainSettings, rig: RigConfig,
                  on_step: Any) -> dict[str, float]:
     model.train()
     sums, count = {"train_loss": 0.0, "train_l1": 0.0, "train_tg": 0.0, "train_occupancy": 0.0, "train_light": 0.0}, 0
     for step, batch in enumerate(loader):
+        batch = shift_viewpoints(batch, rig, settings.viewpoint)
         losses = model.loss(drop_history_controls(batch, settings.history_dropout))
         if not torch.isfinite(losses["loss"]):
             raise ValueError(f"training loss became {losses['loss'].item()} at step {step} of the epoch: lower the lr")
