@@ -2,7 +2,8 @@
 
 1. Training: samples per second of a full lite training step (L1 + TG, backward, AdamW) at batch
    32, 1 and 2 threads, on synthetic tensors; each in a fresh interpreter (torch's thread pool is
-   not re-sized mid-process), best of several repeats.
+   not re-sized mid-process), best of several repeats; and the time ``train --viewpoint-shift 0.5``
+   adds to a step (re-viewing half the batch), as a share of the step.
 2. Data: milliseconds per sample read from a recorded dataset (JPEG decode, BEV decompression,
    features), when ``--data DIR`` is given.
 3. Driving: one learned-agent ``act()`` (rig + JPEG + features + network + PID) in the real
@@ -29,8 +30,12 @@ from metdrive_sumo.model import build_model, save_checkpoint  # noqa: E402
 from metdrive_sumo.model.inference import FrozenDriver  # noqa: E402
 
 
-def training_samples_per_s(threads: int, batch: int, repeats: int = 4) -> float:
-    """Runs in the worker process."""
+def training_step_timings(threads: int, batch: int, repeats: int = 4) -> tuple[float, float]:
+    """(samples per second of a training step, milliseconds of a viewpoint shift of half the batch);
+    runs in the worker process."""
+    from metdrive_sumo.sensors import RigConfig
+    from metdrive_sumo.training.viewpoint import ViewpointShift, shift_viewpoints
+
     torch.set_num_threads(threads)
     torch.manual_seed(0)
     model = build_model("lite", "metdrive").train()
@@ -38,7 +43,7 @@ def training_samples_per_s(threads: int, batch: int, repeats: int = 4) -> float:
     inputs = {
         "image": torch.rand(batch, 3, *c.image_hw), "bev": torch.rand(batch, c.bev_channels, *c.bev_hw),
         "history": torch.rand(batch, c.history_len, 5), "target_point": torch.rand(batch, 2) * 20,
-        "waypoints": torch.rand(batch, c.num_waypoints, 2) * 8,
+        "waypoints": torch.rand(batch, c.num_waypoints, 2) * 8, "occupancy": torch.rand(batch, 1, 32, 32),
     }
     optimizer = torch.optim.AdamW(model.parameters(), lr=3e-4)
     best_s = float("inf")
@@ -49,10 +54,16 @@ def training_samples_per_s(threads: int, batch: int, repeats: int = 4) -> float:
         optimizer.step()
         if repeat:  # the first step warms up the allocator
             best_s = min(best_s, time.perf_counter() - started_s)
-    return batch / best_s
+    rig, shift, shift_s = RigConfig.preset("lite"), ViewpointShift(probability=0.5), float("inf")
+    for repeat in range(repeats + 1):
+        started_s = time.perf_counter()
+        shift_viewpoints(inputs, rig, shift)
+        if repeat:
+            shift_s = min(shift_s, time.perf_counter() - started_s)
+    return batch / best_s, shift_s * 1e3
 
 
-def in_subprocess(threads: int, batch: int) -> float:
+def in_subprocess(threads: int, batch: int) -> tuple[float, float]:
     command = [sys.executable, __file__, "--worker", str(threads), str(batch)]
     return json.loads(subprocess.run(command, check=True, capture_output=True, text=True).stdout.splitlines()[-1])
 
@@ -149,13 +160,16 @@ def main() -> None:
     parser.add_argument("--worker", nargs=2, type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker:
-        print(json.dumps(training_samples_per_s(*args.worker)))
+        print(json.dumps(training_step_timings(*args.worker)))
         return
 
     print(f"torch {torch.__version__}, lite METDrive (variant metdrive)")
     print(f"\ntraining step (L1 + TG, backward, AdamW), batch {args.batch}, synthetic tensors, best of 4")
     for threads in (1, 2):
-        print(f"  threads={threads}: {in_subprocess(threads, args.batch):6.1f} samples/s")
+        samples_per_s, shift_ms = in_subprocess(threads, args.batch)
+        step_ms = args.batch / samples_per_s * 1e3
+        print(f"  threads={threads}: {samples_per_s:6.1f} samples/s; --viewpoint-shift 0.5 adds {shift_ms:5.1f} ms "
+              f"per batch = {shift_ms / step_ms:4.0%} of the step")
     if args.data:
         count, ms = data_ms_per_sample(args.data)
         print(f"\ndataset read ({count} samples in {args.data}): {ms:.2f} ms per sample in one process")

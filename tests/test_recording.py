@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 import subprocess
@@ -14,9 +15,9 @@ import pytest
 
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.data.collect import PerturbationConfig, PerturbedAgent, TakeoverAgent, TakeoverConfig
-from metdrive_sumo.data.dataset import DatasetError, EpisodeDataset, build_cache
+from metdrive_sumo.data.dataset import DatasetError, EpisodeDataset, build_cache, rebuilt_route
 from metdrive_sumo.data.episode import RecordingError, decode_jpeg_rgb, read_episode
-from metdrive_sumo.data.features import next_target, smooth_controls
+from metdrive_sumo.data.features import COLUMNS, next_target, smooth_controls
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.sensors import RigConfig, SensorRig, TownGeometry
@@ -108,6 +109,21 @@ def test_round_trip_gives_back_the_recorded_arrays(recorded: tuple[Path, Capture
     assert episode.result["status"] == capture.record.status
     np.testing.assert_allclose(episode.route_xy_m, capture.route.points_xy_m, atol=1e-3)
     assert not list(path.parent.glob(".*.part"))
+
+
+def test_targets_are_re_derived_from_the_rebuilt_route(recorded: tuple[Path, Capture, LoggingAgent]) -> None:
+    """The dataset hands out the targets today's route rules give; on a fresh recording they are the recorded ones."""
+    path, capture, _ = recorded
+    episode = read_episode(path)
+    route = rebuilt_route(episode.info)
+    np.testing.assert_array_equal(route.target_xy_m, capture.route.target_xy_m)
+    np.testing.assert_array_equal(episode.with_targets_of(route).states, episode.states)
+    moved = dataclasses.replace(route, target_xy_m=route.target_xy_m + 1.0)
+    shifted = episode.with_targets_of(moved).states - episode.states
+    assert np.allclose(shifted[:, [COLUMNS["target_x_m"], COLUMNS["target_y_m"]]], 1.0)
+    other = dataclasses.replace(route, points_xy_m=route.points_xy_m + 5.0)
+    with pytest.raises(RecordingError, match="no longer matches"):
+        episode.with_targets_of(other)
 
 
 @pytest.mark.parametrize("damage", ["truncate", "corrupt", "text"])

@@ -70,8 +70,10 @@ def _check_targets(route) -> None:
     assert index[0] == 0 and index[-1] == len(route.points_xy_m) - 1
     assert np.all(np.diff(index) > 0)
     assert np.hypot(*np.diff(route.target_xy_m, axis=0).T).max() <= 50.0 + 0.05
-    changes = np.flatnonzero(route.commands[1:] != route.commands[:-1]) + 1
-    assert set(changes.tolist()) <= set(index.tolist())
+    in_turning_junction = np.array([lane_id.startswith(":") for lane_id in route.lane_ids]) \
+        & (route.commands != Command.LANE_FOLLOW)
+    entries_and_exits = np.flatnonzero(in_turning_junction[1:] != in_turning_junction[:-1]) + 1
+    assert set(entries_and_exits.tolist()) <= set(index.tolist())  # where CARLA's downsampled route has them
 
 
 @pytest.mark.parametrize(("goal", "command"), [("B1A1", Command.LEFT), ("B1C1", Command.RIGHT),
@@ -90,6 +92,9 @@ def test_commands_at_a_grid_junction(net: sumolib.net.Net, goal: str, command: C
     assert np.all(route.commands[last + 1:] == Command.LANE_FOLLOW)
     assert [c for c, _ in groupby(route.target_commands.tolist())] == [Command.LANE_FOLLOW, command,
                                                                        Command.LANE_FOLLOW]
+    ahead_of_the_junction = route.target_point_index[route.target_point_index < first]
+    assert not np.isin(ahead_of_the_junction, np.arange(first - approach, first)).any()  # not at the approach
+    assert first in route.target_point_index and last + 1 in route.target_point_index
     start_lane = net.getLane(route.lane_ids[0]).getShape()
     goal_lane = net.getLane(route.lane_ids[-1]).getShape()
     np.testing.assert_allclose(route.points_xy_m[0], start_lane[0])

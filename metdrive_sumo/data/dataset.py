@@ -6,7 +6,10 @@ and rebuilt whenever the set of ``*.mcap`` files, their sizes or modification ti
 ================================ ==================================================================
 manifest.json                    format, content hash, frames, policy rate, rig, shapes, and per
                                  episode: file, bytes, mtime_ns, sha256, first frame, frames, result
-states.npy                       (N, 11) float64 EgoRecord rows of every frame, episode after episode
+states.npy                       (N, 11) float64 EgoRecord rows of every frame, episode after episode;
+                                 target points and commands re-derived from the episode's route rebuilt
+                                 from its net and edges (Episode.with_targets_of), so recordings made
+                                 under older target rules train on today's, as the closed loop hands out
 perturbed.npy                    (N,) bool: the control executed on that frame was perturbed
 episodes.npy                     (E + 1,) int64 first frame of each episode, then N
 camera.bin, camera_index.npy     the recorded JPEG bytes back to back, (N + 1,) int64 byte offsets
@@ -26,6 +29,7 @@ perturbation burst is learned, the burst itself never shows up in a label.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import shutil
@@ -36,15 +40,20 @@ from typing import Any
 
 import cv2
 import numpy as np
+import sumolib
 import torch
 import zstandard
 
 from metdrive_sumo.control.pid import ControllerConfig
-from metdrive_sumo.data.episode import decode_jpeg_rgb, read_episode
+from metdrive_sumo.data.episode import EpisodeInfo, decode_jpeg_rgb, read_episode
 from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, controller_controls, future_waypoints,
                                          history_features, light_hazards, smooth_controls, target_point_ego)
+from metdrive_sumo.types import Route
+from metdrive_sumo.world.route import RouteError, route_through
+from metdrive_sumo.world.sumo import read_net
+from metdrive_sumo.world.towns import NetError, resolve_net
 
-CACHE_FORMAT = 3
+CACHE_FORMAT = 4  # 4: target points re-derived from the rebuilt route
 CACHE_DIR = "cache"
 
 
@@ -109,6 +118,19 @@ def build_cache(folder: str | Path, force: bool = False) -> dict[str, Any]:
     return manifest
 
 
+def rebuilt_route(info: EpisodeInfo) -> Route:
+    """The route an episode drove, rebuilt from its net and edges by today's rules (world.route)."""
+    try:
+        return route_through(_net(info.net), info.route_edges)
+    except (NetError, RouteError) as error:
+        raise DatasetError(f"cannot rebuild the route of a {info.town} episode: {error}") from None
+
+
+@functools.lru_cache(maxsize=16)
+def _net(spec: str) -> sumolib.net.Net:
+    return read_net(resolve_net(spec))
+
+
 def _write_cache(staging: Path, files: list[Path]) -> dict[str, Any]:
     compressor = zstandard.ZstdCompressor(level=3)
     states, perturbed, occupancy, hazards, starts, episodes = [], [], [], [], [0], []
@@ -118,6 +140,7 @@ def _write_cache(staging: Path, files: list[Path]) -> dict[str, Any]:
         for path in files:
             stat = _stat(path)  # before reading: a file replaced meanwhile makes the cache stale, not wrong
             episode = read_episode(path)
+            episode = episode.with_targets_of(rebuilt_route(episode.info))
             if rig is None:
                 rig, policy_hz = episode.rig, episode.info.policy_hz
                 image_shape = list(decode_jpeg_rgb(episode.camera_jpeg[0]).shape)

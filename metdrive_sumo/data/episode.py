@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import json
 import struct
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 from typing import Any, BinaryIO, Callable
 
@@ -40,9 +40,10 @@ from mcap.reader import make_reader
 from mcap.records import Schema
 from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoderFactory
 
-from metdrive_sumo.data.features import COLUMNS, EgoRecord, ego_records_to_array, to_ego_frame
+from metdrive_sumo.data.features import COLUMNS, EgoRecord, ego_records_to_array, next_target, to_ego_frame
 from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfig, lidar_to_bev
 from metdrive_sumo.sensors.bev import box_occupancy
+from metdrive_sumo.types import Route
 
 CAMERA, LIDAR, TF, SCENE = "/camera", "/lidar", "/tf", "/scene"
 EGO, TARGET, LIGHT, CONTROL, WAYPOINTS = "/ego", "/target", "/light", "/control", "/waypoints"
@@ -113,6 +114,7 @@ class Episode:
     route_xy_m: np.ndarray  # (M, 2) dense route points
     result: dict[str, str]  # the ``result`` metadata record ({} if the episode has none)
     states: np.ndarray  # (N, 11) float64 in EgoRecord field order (features.ego_records_to_array)
+    route_index: np.ndarray  # (N,) int64 dense route point nearest the ego
     controls: np.ndarray  # (N, 3) steer, throttle, brake chosen on each frame; NaN where none was written
     perturbed: np.ndarray  # (N,) bool: the executed control of this frame was perturbed
     light_states: tuple[str, ...]  # (N,) SUMO letter of the governing light, "" if none
@@ -124,6 +126,18 @@ class Episode:
 
     def __len__(self) -> int:
         return len(self.states)
+
+    def with_targets_of(self, route: Route) -> Episode:
+        """This episode with every frame's target point and command those of ``route`` (the same
+        route rebuilt by today's rules, see world.route), as the closed loop now hands them out."""
+        if len(route.points_xy_m) != len(self.route_xy_m) or not np.allclose(route.points_xy_m, self.route_xy_m,
+                                                                               atol=0.01):
+            raise RecordingError(f"{self.path}: its route no longer matches the net's ({self.info.net})")
+        states = self.states.copy()
+        for frame, index in enumerate(self.route_index.tolist()):
+            target_xy_m, command = next_target(route, index)
+            states[frame, [COLUMNS["target_x_m"], COLUMNS["target_y_m"], COLUMNS["command"]]] = (*target_xy_m, command)
+        return replace(self, states=states)
 
     def bev(self, frame: int) -> np.ndarray:
         """(C, H, W) float32 BEV of a frame, exactly as the rig computed it in the loop."""
@@ -184,6 +198,7 @@ def _read(path: Path, stream: BinaryIO) -> Episode:
         path=path, info=info, rig=rig, route_xy_m=np.array(route, dtype=np.float64).reshape(-1, 2),
         result=metadata.get("result", {}),
         states=ego_records_to_array(records),
+        route_index=np.array([ego[t]["route_index"] for t in times], dtype=np.int64),
         controls=np.array([[c["steer"], c["throttle"], c["brake"]] for c in chosen], dtype=np.float64),
         perturbed=np.array([c["perturbed"] for c in chosen], dtype=bool),
         light_states=tuple(light[t]["state"] or "" for t in times),

@@ -4,7 +4,8 @@ The net must be read with ``sumolib.net.readNet(path, withInternal=True,
 withPedestrianConnections=True)``. Routes are for passenger cars: sidewalks and turnarounds are
 never used. Commands follow CARLA's RoadOption: a turn command covers the junction's internal lanes
 and the approach before it; a junction whose incoming edge has only one way on is a road bend
-(LANE_FOLLOW).
+(LANE_FOLLOW). Sparse target points lie where CARLA's downsampled route puts them: at each
+junction's entry and exit (the approach does not move them) and at most ``TARGET_SPACING_M`` apart.
 """
 
 from __future__ import annotations
@@ -313,10 +314,10 @@ def _build_route(net: Net, edges: list[Edge], start_pos_m: float | None) -> Rout
     points, segment = _resample(np.vstack(lines))
     owner = np.concatenate(owners)[segment + 1]
     commands = np.asarray(lane_commands, np.int8)[owner]
+    target_index = _target_indices(commands)  # before the approaches: targets at the junctions themselves
     _extend_turn_approaches(commands)
     step = np.gradient(points, axis=0)
     lane_ids = [lane.getID() for lane in lanes]
-    target_index = _target_indices(commands)
     return Route(
         edges=tuple(edge.getID() for edge in edges),
         points_xy_m=points,
