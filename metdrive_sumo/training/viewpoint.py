@@ -67,12 +67,8 @@ def shift_viewpoints(batch: dict[str, torch.Tensor], rig: RigConfig, shift: View
         return batch
     lateral_m = (torch.rand(len(chosen)) * 2 - 1) * shift.lateral_m
     yaw_rad = (torch.rand(len(chosen)) * 2 - 1) * math.radians(shift.yaw_deg)
-    picked = {key: value[chosen] for key, value in batch.items()}
-    moved = view_from(picked, lateral_m, yaw_rad, rig, shift.rejoin_m)
-    out = {key: value.clone() for key, value in batch.items()}
-    for key, value in moved.items():
-        out[key][chosen] = value
-    return out
+    moved = view_from({key: value[chosen] for key, value in batch.items()}, lateral_m, yaw_rad, rig, shift.rejoin_m)
+    return {key: batch[key].index_copy(0, chosen, value) for key, value in moved.items()}
 
 
 def view_from(batch: dict[str, torch.Tensor], lateral_m: torch.Tensor, yaw_rad: torch.Tensor, rig: RigConfig,
@@ -149,9 +145,9 @@ def _warp_camera(image: torch.Tensor, lateral_m: torch.Tensor, yaw_rad: torch.Te
     sky = torch.tensor([[cx, -f, 0.0], [cy, 0.0, f], [1.0, 0.0, 0.0]]) @ turn
     v, u = torch.meshgrid(torch.arange(height, dtype=torch.float32), torch.arange(width, dtype=torch.float32),
                           indexing="ij")
-    pixels = torch.stack([u, v, torch.ones_like(u)]).reshape(3, -1)  # (3, H * W)
-    is_ground = (v.reshape(-1) > cy + 1e-3)
-    source = torch.where(is_ground, ground @ pixels, sky @ pixels)  # (B, 3, H * W) homogeneous
+    pixels = torch.stack([u, v, torch.ones_like(u)]).reshape(3, -1)  # (3, H * W), row after row
+    sky_pixels = min(height, math.floor(cy + 1e-3) + 1) * width  # the rows at or above the horizon
+    source = torch.cat([sky @ pixels[:, :sky_pixels], ground @ pixels[:, sky_pixels:]], dim=2)  # (B, 3, H * W)
     source = source[:, :2] / source[:, 2:].clamp(min=1e-6)
     scale = torch.tensor([2.0 / (width - 1), 2.0 / (height - 1)])[None, :, None]
     grid = (source * scale - 1).transpose(1, 2).reshape(size, height, width, 2)
