@@ -38,8 +38,11 @@ class ExpertConfig:
     forecast_road_s: float = 1.0
     forecast_step_s: float = 0.25
     conflict_window_s: float = 2.0
-    min_lookahead_m: float = 3.0
-    lookahead_per_mps: float = 0.4
+    # Pure pursuit aims this far past the ego's route point (the rear axle is 2.8 m further back).
+    # The longer 3.0 m + 0.4 s·v used until session 8 cut the corner of a town02 right turn by 0.75 m
+    # and left the junction 0.75 m over, towards the oncoming queue; this tracks within 0.42 m.
+    min_lookahead_m: float = 1.5
+    lookahead_per_mps: float = 0.25
     junction_exit_room_m: float = 2.0  # free room behind the junction exit needed before entering
     junction_wait_limit_s: float = 20.0  # after this long stopped, enter anyway: SUMO may be waiting for the ego
 
