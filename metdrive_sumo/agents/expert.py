@@ -38,9 +38,8 @@ class ExpertConfig:
     forecast_road_s: float = 1.0
     forecast_step_s: float = 0.25
     conflict_window_s: float = 2.0
-    # Pure pursuit aims this far past the ego's route point (the rear axle is 2.8 m further back).
-    # The longer 3.0 m + 0.4 s·v used until session 8 cut the corner of a town02 right turn by 0.75 m
-    # and left the junction 0.75 m over, towards the oncoming queue; this tracks within 0.42 m.
+    # Pure pursuit aims this far past the ego's route point, so 2.8 m more from the rear axle. A longer
+    # 3 m + 0.4 s·v cut 8 m corners and overshot their exits by 0.75 m (results/lite-checkpoints).
     min_lookahead_m: float = 1.5
     lookahead_per_mps: float = 0.25
     junction_exit_room_m: float = 2.0  # free room behind the junction exit needed before entering
