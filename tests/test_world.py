@@ -51,9 +51,6 @@ def test_bicycle_model_respects_its_limits() -> None:
     for _ in range(200):  # full lock: a circle of the car's turning radius, turning left
         state = car.step(Control(steer=1.0, throttle=0.2), 0.05)
     assert state.steer_angle_rad == pytest.approx(params.max_steer_rad)
-    for _ in range(20):  # below the lock the wheels take the command's angle, as CARLA's car
-        state = car.step(Control(steer=-0.25, throttle=0.2), 0.05)
-    assert state.steer_angle_rad == pytest.approx(-0.25 * params.steer_command_rad)
     for _ in range(100):
         state = car.step(Control(brake=1.0), 0.05)
     assert state.speed_mps == 0.0

@@ -89,8 +89,7 @@ class ExpertAgent:
         alpha = math.atan2(dy, dx) - ego.heading_rad
         distance_m = max(math.hypot(dx, dy), 1.0)
         steer_rad = math.atan2(2.0 * p.wheelbase_m * math.sin(alpha), distance_m)
-        steer_rad = min(max(steer_rad, -p.max_steer_rad), p.max_steer_rad)
-        return steer_rad / p.steer_command_rad
+        return float(np.clip(steer_rad / p.max_steer_rad, -1.0, 1.0))
 
     def acceleration(self, snapshot: Snapshot) -> float:
         """Intelligent-driver-model acceleration: towards the speed cap ahead, behind every stop ahead."""

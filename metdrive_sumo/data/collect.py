@@ -39,9 +39,8 @@ class PerturbationConfig:
 
     bursts_per_min: float = 4.0
     duration_s: tuple[float, float] = (0.4, 1.0)
-    # in steer units (1 asks for EgoParams.steer_command_rad, 70°): 3.5° to 10.5° of wheel angle; sign random
-    steer_offset: tuple[float, float] = (0.05, 0.15)
-    steer_noise_std: float = 0.025
+    steer_offset: tuple[float, float] = (0.1, 0.3)  # magnitude, in steer units (1 = full lock); sign random
+    steer_noise_std: float = 0.05
     settle_s: float = 0.3  # frames this long after a burst are still flagged (the steering needs to unwind)
     min_speed_mps: float = 2.0
 

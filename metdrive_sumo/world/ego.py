@@ -17,11 +17,7 @@ class EgoParams:
     height_m: float = 1.5
     wheelbase_m: float = 2.8
     rear_axle_to_centre_m: float = 1.4
-    max_steer_rad: float = math.radians(35.0)  # the wheels stop here
-    # The wheel angle a steer command of 1 asks for: CARLA's vehicle.lincoln.mkz2017, the car TransFuser's
-    # turn PID was tuned on. At 35° the PID's steady wheel angle is half what a turn needs, so even on
-    # perfect waypoints it left town02 turns up to 2.5 m wide; at 70° within 0.7 m (results/lite-checkpoints).
-    steer_command_rad: float = math.radians(70.0)
+    max_steer_rad: float = math.radians(35.0)
     max_steer_rate_radps: float = math.radians(120.0)
     max_accel_mps2: float = 3.5
     max_brake_mps2: float = 8.0
@@ -34,8 +30,7 @@ class BicycleModel:
     """Integrates steer/throttle/brake into pose and speed.
 
     The pose is the box centre; the bicycle's reference point is the rear axle. Steering follows the
-    command (``steer_command_rad`` per unit, clipped at ``max_steer_rad``) at a bounded rate; throttle
-    and brake act through a first-order lag.
+    command at a bounded rate; throttle and brake act through a first-order lag.
     """
 
     def __init__(self, state: EgoState, params: EgoParams = EgoParams()) -> None:
@@ -52,7 +47,7 @@ class BicycleModel:
         brake = min(max(control.brake, 0.0), 1.0)
 
         max_delta = p.max_steer_rate_radps * dt_s
-        target_steer_rad = min(max(steer * p.steer_command_rad, -p.max_steer_rad), p.max_steer_rad)
+        target_steer_rad = steer * p.max_steer_rad
         steer_rad = s.steer_angle_rad + min(max(target_steer_rad - s.steer_angle_rad, -max_delta), max_delta)
 
         drive_mps2 = throttle * p.max_accel_mps2 * max(0.0, 1.0 - s.speed_mps / p.max_speed_mps)
