@@ -22,6 +22,7 @@ import sumolib
 
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.control.pid import ControllerState, waypoints_to_control
+from metdrive_sumo.data.features import to_ego_frame
 from metdrive_sumo.evaluation.runner import run_route
 from metdrive_sumo.evaluation.suite import random_route_jobs
 from metdrive_sumo.types import Control, Route, Snapshot
@@ -44,9 +45,7 @@ class PerfectWaypointDriver(ExpertAgent):
         ego, points = snapshot.ego, self.route.points_xy_m
         step_m = max(ego.speed_mps, 1.0) * self.controller.config.waypoint_dt_s
         ahead = [min(snapshot.route_index + round(k * step_m), len(points) - 1) for k in range(1, 5)]
-        relative = points[ahead] - (ego.x_m, ego.y_m)
-        cos, sin = math.cos(ego.heading_rad), math.sin(ego.heading_rad)
-        waypoints = np.stack([relative @ (cos, sin), relative @ (-sin, cos)], axis=1)
+        waypoints = to_ego_frame(points[ahead], ego.x_m, ego.y_m, ego.heading_rad)
         steer = waypoints_to_control(waypoints, ego.speed_mps, self.controller).control.steer
         if ego.speed_mps > 0.5:
             self.offsets_m.append(_offset_m(points, snapshot.route_index, np.array([ego.x_m, ego.y_m])))
@@ -67,10 +66,11 @@ def main() -> None:
     parser.add_argument("--towns", nargs="+", default=["town02", "town05"])
     parser.add_argument("--routes", type=int, default=10)
     parser.add_argument("--seed", type=int, default=1000)
-    parser.add_argument("--command-deg", type=float, default=math.degrees(EgoParams().max_steer_rad))
+    lock_deg = math.degrees(EgoParams().max_steer_rad)
+    parser.add_argument("--command-deg", type=float, default=lock_deg)
     args = parser.parse_args()
-    scale = math.radians(args.command_deg) / EgoParams().max_steer_rad
-    print(f"steer command 1 = {args.command_deg:.0f} deg, wheels stop at {math.degrees(EgoParams().max_steer_rad):.0f} deg")
+    scale = args.command_deg / lock_deg
+    print(f"steer command 1 = {args.command_deg:.0f} deg, wheels stop at {lock_deg:.0f} deg")
     print(f"{'town':8} {'routes':>6} {'DS':>6} {'collisions':>10} {'offset mean m':>13} {'p95 m':>6} {'max m':>6} "
           f"{'share > 0.5 m':>13}")
     for town in args.towns:
