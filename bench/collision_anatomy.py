@@ -23,7 +23,6 @@ import numpy as np
 
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.cli import add_agent_options, agent_spec
-from metdrive_sumo.data.features import to_ego_frame
 from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.evaluation.suite import random_route_jobs
@@ -46,12 +45,6 @@ class Collision:
     other_speed_mps: float | None
 
 
-def centre_offset_m(route: Route, snapshot: Snapshot) -> float:
-    """The ego's signed distance from the route's centre line at its route index (+ left)."""
-    (x_m, y_m), heading_rad = route.points_xy_m[snapshot.route_index], route.heading_rad[snapshot.route_index]
-    return float(to_ego_frame(np.array([snapshot.ego.x_m, snapshot.ego.y_m]), x_m, y_m, heading_rad)[1])
-
-
 class Anatomy:
     """A loop callback that keeps each collision's circumstances and the moving frames' offsets."""
 
@@ -63,7 +56,7 @@ class Anatomy:
         self.route: Route = world.route
 
     def on_step(self, snapshot: Snapshot, control: Control, infractions: list[Infraction]) -> None:
-        offset_m = centre_offset_m(self.route, snapshot)
+        offset_m = self.route.offset_m(snapshot.route_index, snapshot.ego.x_m, snapshot.ego.y_m)
         if snapshot.ego.speed_mps > 1.0:
             self.moving_offsets_m.append(offset_m)
         for infraction in infractions:

@@ -48,17 +48,9 @@ class PerfectWaypointDriver(ExpertAgent):
         waypoints = to_ego_frame(points[ahead], ego.x_m, ego.y_m, ego.heading_rad)
         steer = waypoints_to_control(waypoints, ego.speed_mps, self.controller).control.steer
         if ego.speed_mps > 0.5:
-            self.offsets_m.append(_offset_m(points, snapshot.route_index, np.array([ego.x_m, ego.y_m])))
+            self.offsets_m.append(abs(self.route.offset_m(snapshot.route_index, ego.x_m, ego.y_m)))
         pedals = super().act(snapshot)
         return Control(float(np.clip(steer * self.command_scale, -1.0, 1.0)), pedals.throttle, pedals.brake)
-
-
-def _offset_m(points: np.ndarray, index: int, xy: np.ndarray) -> float:
-    """Distance from xy to the route's polyline within 4 m of its route point."""
-    low, high = max(index - 4, 0), min(index + 5, len(points) - 1)
-    start, direction = points[low:high], points[low + 1:high + 1] - points[low:high]
-    t = np.clip(((xy - start) * direction).sum(1) / np.maximum((direction**2).sum(1), 1e-9), 0.0, 1.0)
-    return float(np.min(np.linalg.norm(start + t[:, None] * direction - xy, axis=1)))
 
 
 def main() -> None:

@@ -126,3 +126,17 @@ class Route:
     @property
     def length_m(self) -> float:
         return float(len(self.points_xy_m) - 1)
+
+    def offset_m(self, index: int, x_m: float, y_m: float, window_points: int = 4) -> float:
+        """Signed distance (+ left) from (x_m, y_m) to the centre line within ``window_points`` of ``index``."""
+        points = self.points_xy_m
+        low, high = max(index - window_points, 0), min(index + window_points + 1, len(points) - 1)
+        if high <= low:
+            return 0.0
+        start, direction = points[low:high], points[low + 1:high + 1] - points[low:high]
+        rel = np.array([x_m, y_m]) - start
+        t = np.clip((rel * direction).sum(1) / np.maximum((direction**2).sum(1), 1e-9), 0.0, 1.0)
+        off = rel - t[:, None] * direction
+        k = int(np.argmin(np.hypot(off[:, 0], off[:, 1])))
+        side = 1.0 if direction[k, 0] * off[k, 1] - direction[k, 1] * off[k, 0] >= 0 else -1.0
+        return side * float(np.hypot(*off[k]))

@@ -202,6 +202,18 @@ def test_to_ego_frame() -> None:
     np.testing.assert_allclose(to_ego_frame(points[0], *ego, 0.0), [0, 2], atol=1e-12)
 
 
+def test_offset_from_the_centre_line_is_signed_and_between_points(net: sumolib.net.Net) -> None:
+    route = route_through(net, ["A0A1", "C2C3"], start_pos_m=30.0)
+    i = 20
+    (x_m, y_m), heading_rad = route.points_xy_m[i], route.heading_rad[i]
+    left = np.array([-math.sin(heading_rad), math.cos(heading_rad)])
+    assert route.offset_m(i, x_m, y_m) == pytest.approx(0.0, abs=1e-9)
+    assert route.offset_m(i, *(route.points_xy_m[i] + 0.7 * left)) == pytest.approx(0.7, abs=1e-6)
+    assert route.offset_m(i, *(route.points_xy_m[i] - 1.2 * left)) == pytest.approx(-1.2, abs=1e-6)
+    halfway = (route.points_xy_m[i] + route.points_xy_m[i + 1]) / 2  # on the line, not at a point
+    assert route.offset_m(i, *halfway) == pytest.approx(0.0, abs=1e-6)
+
+
 def test_route_lane_ids(nets: dict[str, sumolib.net.Net]) -> None:
     net = nets["two_lane"]
     route = plan_route(net, "B0B1", "B1B2")
