@@ -208,6 +208,27 @@ def test_manifest_hash_is_stable_for_the_same_files_and_changes_with_them(
     assert changed.manifest["episodes"][0]["perturbed_frames"] > 0
 
 
+def test_a_folder_that_gains_an_episode_decodes_only_that_one_and_caches_as_if_from_nothing(
+        recorded: tuple[Path, Capture, LoggingAgent], perturbed: Path, tmp_path: Path) -> None:
+    grown, fresh = tmp_path / "grown", tmp_path / "fresh"
+    for folder in (grown, fresh):
+        folder.mkdir()
+    shutil.copy(recorded[0], grown / "a.mcap")
+    build_cache(grown)
+    kept = (grown / "cache.parts" / "a" / "part.json").stat().st_mtime_ns
+    shutil.copy(perturbed, grown / "b.mcap")  # a DAgger round adds an episode
+    manifest = build_cache(grown)
+    assert (grown / "cache.parts" / "a" / "part.json").stat().st_mtime_ns == kept  # not decoded again
+    for name in ("a.mcap", "b.mcap"):
+        shutil.copy(grown / name, fresh / name)
+    assert build_cache(fresh, workers=1)["content_hash"] == manifest["content_hash"]
+    for name in ("states.npy", "episodes.npy", "camera_index.npy", "bev_index.npy"):
+        np.testing.assert_array_equal(np.load(grown / "cache" / name), np.load(fresh / "cache" / name))
+    (grown / "a.mcap").unlink()
+    assert [e["file"] for e in build_cache(grown)["episodes"]] == ["b.mcap"]
+    assert sorted(p.name for p in (grown / "cache.parts").iterdir()) == ["b"]  # the gone episode's part too
+
+
 def test_samples_never_take_labels_from_a_perturbation_but_keep_the_recovery(perturbed: Path) -> None:
     episode = read_episode(perturbed)
     flags = episode.perturbed

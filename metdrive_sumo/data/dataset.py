@@ -1,7 +1,9 @@
 """Recorded episodes (a folder of MCAP files) -> a torch Dataset of training samples.
 
 Reading MCAP per sample would be slow, so a cache is built once per folder, in ``DIR/cache/``,
-and rebuilt whenever the set of ``*.mcap`` files, their sizes or modification times change:
+and rebuilt whenever the set of ``*.mcap`` files, their sizes or modification times change. Each
+episode is decoded once, into ``DIR/cache.parts/<file stem>/`` (the files below for its frames
+alone), in parallel; a rebuild decodes only new or changed episodes and puts the parts end to end:
 
 ================================ ==================================================================
 manifest.json                    format, content hash, frames, policy rate, rig, shapes, and per
@@ -32,8 +34,10 @@ from __future__ import annotations
 import functools
 import hashlib
 import json
+import multiprocessing
 import shutil
 import tempfile
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict
 from pathlib import Path
 from typing import Any
@@ -55,6 +59,7 @@ from metdrive_sumo.world.towns import NetError, resolve_net
 
 CACHE_FORMAT = 4  # 4: target points re-derived from the rebuilt route
 CACHE_DIR = "cache"
+PARTS_DIR = "cache.parts"  # one decoded episode per subfolder, kept across rebuilds of the cache
 
 
 class DatasetError(ValueError):
@@ -100,17 +105,30 @@ def _cache_is_current(cache: Path, files: list[Path]) -> bool:
         (f.name, *_stat(f).values()) for f in files]
 
 
-def build_cache(folder: str | Path, force: bool = False) -> dict[str, Any]:
-    """Build (or reuse) the folder's cache and return its manifest."""
+def build_cache(folder: str | Path, force: bool = False, workers: int = 2) -> dict[str, Any]:
+    """Build (or reuse) the folder's cache and return its manifest.
+
+    Each episode is first decoded into a part of its own (``DIR/cache.parts/<file stem>/``, ``workers``
+    processes at a time) that is kept while its file is unchanged, so a folder that gains episodes (a
+    DAgger round) decodes only the new ones; the cache is the parts put end to end."""
     folder = Path(folder)
     files = episode_files(folder)
     cache = folder / CACHE_DIR
     if not force and _cache_is_current(cache, files):
         return json.loads((cache / "manifest.json").read_text())
+    parts = folder / PARTS_DIR
+    parts.mkdir(exist_ok=True)
+    for gone in {part.name for part in parts.iterdir()} - {path.stem for path in files}:
+        shutil.rmtree(parts / gone, ignore_errors=True)  # an episode no longer in the folder, or a crashed build's
+    stale = [path for path in files if force or not _part_is_current(parts / path.stem, path)]
+    if stale:
+        with ProcessPoolExecutor(max_workers=max(1, min(workers, len(stale))),
+                                 mp_context=multiprocessing.get_context("spawn")) as pool:
+            list(pool.map(_write_part, stale, [parts] * len(stale)))
     staging = Path(tempfile.mkdtemp(dir=folder, prefix=".cache-"))
     staging.chmod(0o755)
     try:
-        manifest = _write_cache(staging, files)
+        manifest = _join_parts(staging, [parts / path.stem for path in files])
         shutil.rmtree(cache, ignore_errors=True)
         staging.rename(cache)
     finally:
@@ -131,21 +149,26 @@ def _net(spec: str) -> sumolib.net.Net:
     return read_net(resolve_net(spec))
 
 
-def _write_cache(staging: Path, files: list[Path]) -> dict[str, Any]:
+def _part_is_current(part: Path, path: Path) -> bool:
+    try:
+        info = json.loads((part / "part.json").read_text())
+    except (OSError, ValueError):
+        return False
+    return info.get("format") == CACHE_FORMAT and (info["episode"]["bytes"], info["episode"]["mtime_ns"]) == tuple(
+        _stat(path).values())
+
+
+def _write_part(path: Path, parts: Path) -> None:
+    """Decode one episode into ``parts/<stem>/``: the cache's files for its frames alone."""
     compressor = zstandard.ZstdCompressor(level=3)
-    states, perturbed, occupancy, hazards, starts, episodes = [], [], [], [], [0], []
-    camera_offsets, bev_offsets = [0], [0]
-    rig = policy_hz = image_shape = None
-    with (staging / "camera.bin").open("wb") as camera_out, (staging / "bev.bin").open("wb") as bev_out:
-        for path in files:
-            stat = _stat(path)  # before reading: a file replaced meanwhile makes the cache stale, not wrong
-            episode = read_episode(path)
-            episode = episode.with_targets_of(rebuilt_route(episode.info))
-            if rig is None:
-                rig, policy_hz = episode.rig, episode.info.policy_hz
-                image_shape = list(decode_jpeg_rgb(episode.camera_jpeg[0]).shape)
-            elif (episode.rig, episode.info.policy_hz) != (rig, policy_hz):
-                raise DatasetError(f"{path}: recorded with another sensor rig or policy rate than {files[0].name}")
+    stat = _stat(path)  # before reading: a file replaced meanwhile makes the part stale, not wrong
+    episode = read_episode(path)
+    episode = episode.with_targets_of(rebuilt_route(episode.info))
+    rig = episode.rig
+    staging = Path(tempfile.mkdtemp(dir=parts, prefix=f".{path.stem}-"))
+    try:
+        camera_offsets, bev_offsets, occupancy = [0], [0], []
+        with (staging / "camera.bin").open("wb") as camera_out, (staging / "bev.bin").open("wb") as bev_out:
             for i, jpeg in enumerate(episode.camera_jpeg):
                 camera_out.write(jpeg)
                 camera_offsets.append(camera_offsets[-1] + len(jpeg))
@@ -154,27 +177,54 @@ def _write_cache(staging: Path, files: list[Path]) -> dict[str, Any]:
                 bev_out.write(packed)
                 bev_offsets.append(bev_offsets[-1] + len(packed))
                 occupancy.append(episode.occupancy(i))
-            states.append(episode.states)
-            perturbed.append(episode.perturbed)
-            hazards.append(light_hazards(episode.states, episode.light_states, episode.light_distances_m))
-            starts.append(starts[-1] + len(episode))
-            episodes.append({"file": path.name, **stat, "sha256": file_sha256(path), "first_frame": starts[-2],
-                             "frames": len(episode), "town": episode.info.town, "seed": episode.info.seed,
-                             "route_id": episode.info.route_id, "status": episode.result.get("status", ""),
-                             "perturbed_frames": int(episode.perturbed.sum())})
-    np.save(staging / "states.npy", np.concatenate(states))
-    np.save(staging / "perturbed.npy", np.concatenate(perturbed))
-    np.save(staging / "occupancy.npy", np.stack(occupancy))
-    np.save(staging / "light_hazard.npy", np.concatenate(hazards))
-    np.save(staging / "episodes.npy", np.array(starts, dtype=np.int64))
-    np.save(staging / "camera_index.npy", np.array(camera_offsets, dtype=np.int64))
-    np.save(staging / "bev_index.npy", np.array(bev_offsets, dtype=np.int64))
+        np.save(staging / "states.npy", episode.states)
+        np.save(staging / "perturbed.npy", episode.perturbed)
+        np.save(staging / "occupancy.npy", np.stack(occupancy))
+        np.save(staging / "light_hazard.npy",
+                light_hazards(episode.states, episode.light_states, episode.light_distances_m))
+        np.save(staging / "camera_index.npy", np.array(camera_offsets, dtype=np.int64))
+        np.save(staging / "bev_index.npy", np.array(bev_offsets, dtype=np.int64))
+        info = {"format": CACHE_FORMAT, "policy_hz": episode.info.policy_hz,
+                "image_shape_hwc": list(decode_jpeg_rgb(episode.camera_jpeg[0]).shape),
+                "rig": {"camera": asdict(rig.camera), "lidar": asdict(rig.lidar), "bev": asdict(rig.bev)},
+                "bev_shape_chw": list(rig.bev.shape), "bev_max_count": rig.bev.max_count,
+                "episode": {"file": path.name, **stat, "sha256": file_sha256(path), "frames": len(episode),
+                            "town": episode.info.town, "seed": episode.info.seed, "route_id": episode.info.route_id,
+                            "status": episode.result.get("status", ""),
+                            "perturbed_frames": int(episode.perturbed.sum())}}
+        (staging / "part.json").write_text(json.dumps(info, indent=1))
+        shutil.rmtree(parts / path.stem, ignore_errors=True)
+        staging.rename(parts / path.stem)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+
+
+def _join_parts(staging: Path, parts: list[Path]) -> dict[str, Any]:
+    """Put the episodes' parts end to end as the folder's cache in ``staging``; return its manifest."""
+    infos = [json.loads((part / "part.json").read_text()) for part in parts]
+    first = infos[0]
+    for part, info in zip(parts, infos):
+        if (info["rig"], info["policy_hz"]) != (first["rig"], first["policy_hz"]):
+            raise DatasetError(f"{info['episode']['file']}: recorded with another sensor rig or policy rate "
+                               f"than {first['episode']['file']}")
+    starts = np.cumsum([0] + [info["episode"]["frames"] for info in infos])
+    for name in ("camera", "bev"):
+        offsets = [np.zeros(1, np.int64)]
+        with (staging / f"{name}.bin").open("wb") as out:
+            for part in parts:
+                with (part / f"{name}.bin").open("rb") as source:
+                    shutil.copyfileobj(source, out, length=1 << 24)
+                offsets.append(np.load(part / f"{name}_index.npy")[1:] + offsets[-1][-1])
+        np.save(staging / f"{name}_index.npy", np.concatenate(offsets))
+    for name in ("states", "perturbed", "occupancy", "light_hazard"):
+        np.save(staging / f"{name}.npy", np.concatenate([np.load(part / f"{name}.npy") for part in parts]))
+    np.save(staging / "episodes.npy", starts.astype(np.int64))
+    episodes = [{**info["episode"], "first_frame": int(start)} for info, start in zip(infos, starts)]
     manifest = {
         "format": CACHE_FORMAT,
         "content_hash": content_hash([(e["file"], e["sha256"]) for e in episodes]),
-        "frames": starts[-1], "policy_hz": policy_hz, "image_shape_hwc": image_shape,
-        "bev_shape_chw": list(rig.bev.shape), "bev_max_count": rig.bev.max_count,
-        "rig": {"camera": asdict(rig.camera), "lidar": asdict(rig.lidar), "bev": asdict(rig.bev)},
+        "frames": int(starts[-1]), "policy_hz": first["policy_hz"], "image_shape_hwc": first["image_shape_hwc"],
+        "bev_shape_chw": first["bev_shape_chw"], "bev_max_count": first["bev_max_count"], "rig": first["rig"],
         "episodes": episodes,
     }
     (staging / "manifest.json").write_text(json.dumps(manifest, indent=1))
