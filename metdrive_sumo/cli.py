@@ -53,10 +53,12 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--aim-index", type=float, default=AgentSpec.aim_index, metavar="I",
                         help="the waypoint index a learned agent's steering aims at (default 0.5: TransFuser's "
                              "(wp0 + wp1) / 2; 1.0: wp1)")
+    parser.add_argument("--lidar-brake", action="store_true",
+                        help="a learned agent brakes for LiDAR returns at road-user height along its own waypoints")
 
 
 def agent_spec(args: argparse.Namespace) -> AgentSpec:
-    return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index)
+    return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index, args.lidar_brake)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -9,7 +9,8 @@ import pytest
 import torch
 
 from metdrive_sumo.agents.metdrive import MetDriveAgent
-from metdrive_sumo.agents.safety import SafetyConfig, corridor_mask, lidar_evidence, obstacle_in_corridor
+from metdrive_sumo.agents.safety import (SafetyConfig, corridor_mask, lidar_evidence, lidar_obstacle_in_corridor,
+                                        obstacle_in_corridor)
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import build_model, save_checkpoint
 from metdrive_sumo.sensors import BevConfig, LidarConfig
@@ -65,6 +66,30 @@ def test_only_lidar_returns_at_road_user_height_confirm_a_predicted_obstacle() -
         evidence = lidar_evidence(returns(8.0, height_m), LIDAR, BEV)
         assert obstacle_in_corridor(predicted, corridor, evidence) == confirmed, height_m
     assert not obstacle_in_corridor(np.zeros(corridor.shape), corridor, lidar_evidence(returns(8.0, 1.0), LIDAR, BEV))
+
+
+def car_returns(ahead_m: float, left_m: float, height_m: float = 1.0) -> np.ndarray:
+    """Sensor-frame returns on the faces a LiDAR behind the ego sees of a 4.5 x 1.8 m car centred at
+    (ahead_m, left_m) in the ego frame: its rear face, and its side facing the ego's lane."""
+    rear = [(ahead_m - 2.25, y) for y in left_m + np.linspace(-0.9, 0.9, 7)]
+    side_m = left_m - 0.9 if left_m > 0 else left_m + 0.9
+    side = [(x, side_m) for x in ahead_m + np.linspace(-2.25, 2.25, 10)] if abs(left_m) > 1.0 else []
+    return np.array([[x - LIDAR.mount_x_m, y - LIDAR.mount_y_m, height_m - LIDAR.mount_z_m, 0.6]
+                     for x, y in rear + side], np.float32)
+
+
+def test_the_lidar_brake_sees_a_queue_the_path_runs_into_and_not_one_beside_the_lane() -> None:
+    straight = np.column_stack([np.arange(1, 5) * 3.5, np.zeros(4)])  # 7 m/s straight on
+    brake = lambda points, path=straight: lidar_obstacle_in_corridor(  # noqa: E731
+        points, path, 7.0, EGO_LENGTH_M, LIDAR)
+    oncoming_queue = car_returns(9.0, 3.3)  # standing in the other lane: its side 2.4 m left
+    assert not brake(oncoming_queue)
+    assert brake(oncoming_queue, straight + (0.0, 1.3))  # the ego 1.3 m left of its lane: it would graze it
+    assert brake(car_returns(12.0, 0.0))  # a car standing in the lane ahead
+    assert not brake(car_returns(30.0, 0.0))  # beyond braking distance + margin at 7 m/s
+    assert not brake(car_returns(9.0, 0.0, height_m=0.1))  # returns from the road or a kerb
+    assert not brake(car_returns(9.0, 0.0, height_m=4.5))  # a light head over the lane
+    assert not brake(np.zeros((0, 4), np.float32))
 
 
 def aux_checkpoint(path: Path, occupancy_bias: float, light_bias: float) -> Path:

@@ -31,7 +31,8 @@ import numpy as np
 import sumolib
 import torch
 
-from metdrive_sumo.agents.safety import SafetyConfig, corridor_mask, lidar_evidence, obstacle_in_corridor
+from metdrive_sumo.agents.safety import (SafetyConfig, corridor_mask, lidar_evidence, lidar_obstacle_in_corridor,
+                                         obstacle_in_corridor)
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, ControlResult, waypoints_to_control
 from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, history_features, next_target,
                                          smooth_controls, target_point_ego)
@@ -108,7 +109,7 @@ class MetDriveAgent:
 
     def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0,
                  safety: bool = True, safety_config: SafetyConfig = SafetyConfig(),
-                 aim_index: float = ControllerConfig.aim_index) -> None:
+                 aim_index: float = ControllerConfig.aim_index, lidar_brake: bool = False) -> None:
         self.name = name
         self.checkpoint = Path(checkpoint)
         self.model, self.config, extra = load_checkpoint(self.checkpoint)
@@ -122,7 +123,7 @@ class MetDriveAgent:
         if threads is not None:
             torch.set_num_threads(threads)
         self.seed = seed
-        self.safety, self.safety_config = safety, safety_config
+        self.safety, self.safety_config, self.lidar_brake = safety, safety_config, lidar_brake
         self._driver: FrozenDriver | None = None  # traced on the first step's inputs
         self._net: sumolib.net.Net | None = None
         self.non_finite_events = 0
@@ -174,9 +175,11 @@ class MetDriveAgent:
             return False, False, False
         c = self.safety_config
         light_stop = "light" in outputs and float(outputs["light"][0]) > c.light_threshold
-        if "occupancy" not in outputs:
-            return light_stop, False, False
         lidar, bev = self.rig_config.lidar, self.rig_config.bev
+        if "occupancy" not in outputs:
+            obstacle = self.lidar_brake and lidar_obstacle_in_corridor(lidar_xyzi, waypoints, ego.speed_mps,
+                                                                       ego.length_m, lidar, c)
+            return light_stop, obstacle, False
         corridor = corridor_mask(waypoints, ego.speed_mps, ego.length_m, lidar, bev, c)
         obstacle = obstacle_in_corridor(outputs["occupancy"][0, 0].numpy(), corridor,
                                         lidar_evidence(lidar_xyzi, lidar, bev, c), c)

@@ -29,6 +29,7 @@ class AgentSpec:
     checkpoint: Path | None = None  # a learned agent's weights (None: the shipped ones)
     safety: bool = True  # a learned agent brakes for what its auxiliary heads predict (agents.safety)
     aim_index: float = ControllerConfig.aim_index  # where a learned agent's steering aims (control.pid)
+    lidar_brake: bool = False  # a learned agent brakes for LiDAR returns along its waypoints (agents.safety)
 
 
 def make_agent(spec: AgentSpec) -> Agent:
@@ -46,5 +47,6 @@ def make_agent(spec: AgentSpec) -> Agent:
         from metdrive_sumo.agents.metdrive import MetDriveAgent
 
         checkpoint = spec.checkpoint if spec.checkpoint is not None else default_checkpoint(spec.name)
-        return MetDriveAgent(checkpoint, name=spec.name, safety=spec.safety, aim_index=spec.aim_index)
+        return MetDriveAgent(checkpoint, name=spec.name, safety=spec.safety, aim_index=spec.aim_index,
+                             lidar_brake=spec.lidar_brake)
     raise ValueError(f"unknown agent {spec.name!r} (known: {', '.join(AGENTS)})")

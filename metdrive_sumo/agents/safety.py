@@ -41,13 +41,13 @@ class SafetyConfig:
     confirm_max_height_m: float = 2.0  # ... and below the light heads
 
 
-def corridor_mask(waypoints_ego: np.ndarray, speed_mps: float, ego_length_m: float, lidar: LidarConfig,
-                  bev: BevConfig, config: SafetyConfig = SafetyConfig()) -> np.ndarray:
-    """(rows, cols) bool over the occupancy grid: the cells the ego drives through within the look-ahead.
+def corridor_centre_line(waypoints_ego: np.ndarray, speed_mps: float, ego_length_m: float,
+                         config: SafetyConfig = SafetyConfig()) -> np.ndarray:
+    """(M, 2) ego-frame points ``sample_step_m`` apart along the path, from the front bumper to the look-ahead.
 
     ``waypoints_ego`` (K, 2) in the ego frame (x forward, y left, metres from the box centre). Beyond
-    the last waypoint the corridor goes on along the direction from a point at least 1 m back on the
-    path (straight ahead for a path under 1 m or one that ends backwards: a near-standstill
+    the last waypoint the path goes on along the direction from a point at least 1 m back on it
+    (straight ahead for a path under 1 m or one that ends backwards: a near-standstill
     prediction's centimetre noise must not turn it)."""
     path = np.vstack([[0.0, 0.0], np.asarray(waypoints_ego, dtype=np.float64)])
     back = np.flatnonzero(np.linalg.norm(path - path[-1], axis=1) >= 1.0)
@@ -58,10 +58,35 @@ def corridor_mask(waypoints_ego: np.ndarray, speed_mps: float, ego_length_m: flo
     path = np.vstack([path, path[-1] + direction / np.linalg.norm(direction) * needed_m])
     cumulative = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
     arc = np.arange(ego_length_m / 2, needed_m + 1e-9, config.sample_step_m)
-    centre = np.column_stack([np.interp(arc, cumulative, path[:, 0]), np.interp(arc, cumulative, path[:, 1])])
+    return np.column_stack([np.interp(arc, cumulative, path[:, 0]), np.interp(arc, cumulative, path[:, 1])])
+
+
+def corridor_mask(waypoints_ego: np.ndarray, speed_mps: float, ego_length_m: float, lidar: LidarConfig,
+                  bev: BevConfig, config: SafetyConfig = SafetyConfig()) -> np.ndarray:
+    """(rows, cols) bool over the occupancy grid: the cells within ``corridor_half_width_m`` of
+    :func:`corridor_centre_line`."""
+    centre = corridor_centre_line(waypoints_ego, speed_mps, ego_length_m, config)
     cells = occupancy_cell_centres(bev) + (lidar.mount_x_m, lidar.mount_y_m)  # ego frame
     distance = np.linalg.norm(cells[:, :, None, :] - centre[None, None], axis=-1).min(axis=2)
     return distance <= config.corridor_half_width_m
+
+
+def lidar_obstacle_in_corridor(points_xyzi: np.ndarray, waypoints_ego: np.ndarray, speed_mps: float,
+                               ego_length_m: float, lidar: LidarConfig,
+                               config: SafetyConfig = SafetyConfig()) -> bool:
+    """True if sensor-frame LiDAR returns at road-user height lie within ``corridor_half_width_m`` of
+    :func:`corridor_centre_line`: the LiDAR brake, which needs no auxiliary head. Points, not grid
+    cells, so that a queue beside the lane is told from one in it to the decimetre."""
+    height_m = points_xyzi[:, 2] + lidar.mount_z_m
+    keep = (height_m > config.confirm_min_height_m) & (height_m < config.confirm_max_height_m)
+    points = points_xyzi[keep, :2].astype(np.float64) + (lidar.mount_x_m, lidar.mount_y_m)  # ego frame
+    centre = corridor_centre_line(waypoints_ego, speed_mps, ego_length_m, config)
+    reach_m = float(np.abs(centre).max()) + config.corridor_half_width_m
+    points = points[(np.abs(points) <= reach_m).all(axis=1)]
+    if not len(points):
+        return False
+    distance = np.linalg.norm(points[:, None, :] - centre[None], axis=-1).min(axis=1)
+    return bool((distance <= config.corridor_half_width_m).any())
 
 
 def lidar_evidence(points_xyzi: np.ndarray, lidar: LidarConfig, bev: BevConfig,
@@ -85,3 +110,4 @@ def obstacle_in_corridor(occupancy_probability: np.ndarray, corridor: np.ndarray
     """True if a predicted occupied cell lies in the corridor (and, given ``evidence``, is confirmed)."""
     occupied = (occupancy_probability > config.occupancy_threshold) & corridor
     return bool((occupied if evidence is None else occupied & evidence).any())
+
