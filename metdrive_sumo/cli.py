@@ -18,6 +18,7 @@ from metdrive_sumo.model.presets import PRESETS
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS
+from metdrive_sumo.world.route import TARGET_RULES
 from metdrive_sumo.world.traffic import DENSITIES
 
 if TYPE_CHECKING:
@@ -139,6 +140,9 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                        help="the history's steer/throttle: TransFuser's controller on the recorded path, as in the "
                             "closed loop (default), or the recorded ones")
+    train.add_argument("--target-rule", choices=TARGET_RULES, default="junctions",
+                       help="where the target points lie: at each junction's entry and exit (default), or, as until "
+                            "session 6, past a turn's junction from 20 m before it (the agent then does the same)")
 
     pipeline = commands.add_parser("pipeline", help="collect + train + install: an empty folder to a checkpoint")
     pipeline.add_argument("--out", type=Path, required=True, help="episodes in OUT/episodes, training in OUT/MODEL")
@@ -157,6 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--viewpoint-shift", type=float, default=0.0, metavar="P", help="as `train --viewpoint-shift`")
     pipeline.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                           help="as `train --history-controls`")
+    pipeline.add_argument("--target-rule", choices=TARGET_RULES, default="junctions", help="as `train --target-rule`")
     pipeline.add_argument("--dagger-rounds", type=int, default=0,
                           help="rounds of learner-driven collection and fine-tuning after the first training")
     pipeline.add_argument("--dagger-epochs", type=int, default=1, help="fine-tuning epochs per DAgger round")
@@ -338,8 +343,8 @@ def _train(args: argparse.Namespace) -> None:
                              history_dropout=args.history_dropout, viewpoint_shift=args.viewpoint_shift,
                              **{key: value for key, value in viewpoint_ranges.items() if value is not None},
                              model_overrides={key: weight for key, weight in aux_weights.items() if weight})
-    result = train_folder(args.data, args.out, settings, history_controls=args.history_controls, resume=args.resume,
-                          threads=args.threads)
+    result = train_folder(args.data, args.out, settings, history_controls=args.history_controls,
+                          target_rule=args.target_rule, resume=args.resume, threads=args.threads)
     last = result.history[-1] if result.history else {}
     console.print(f"best checkpoint: {result.best_path}  (last epoch: "
                   + ", ".join(f"{k} {v:.4g}" for k, v in last.items() if isinstance(v, float)) + ")")
@@ -367,7 +372,7 @@ def _pipeline(args: argparse.Namespace) -> None:
                                   batch_size=32, lr=lr, val_fraction=0.1, seed=args.seed, threads=args.threads,
                                   resume=False, init=init, eventful_weight=args.eventful_weight,
                                   history_dropout=args.history_dropout, history_controls=args.history_controls,
-                                  viewpoint_shift=args.viewpoint_shift, viewpoint_lateral_m=None, viewpoint_yaw_deg=None,
+                                  target_rule=args.target_rule, viewpoint_shift=args.viewpoint_shift, viewpoint_lateral_m=None, viewpoint_yaw_deg=None,
                                   occupancy_weight=args.occupancy_weight, light_weight=args.light_weight))
         return out / "best.pt"
 

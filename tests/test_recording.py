@@ -22,6 +22,7 @@ from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.sensors import RigConfig, SensorRig, TownGeometry
 from metdrive_sumo.types import Actors, Control, EgoState, Snapshot
+from metdrive_sumo.world.route import TARGET_RULES, with_target_rule
 
 JOB = RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="light")  # a 207 m route, about 28 s
 
@@ -227,6 +228,21 @@ def test_a_folder_that_gains_an_episode_decodes_only_that_one_and_caches_as_if_f
     (grown / "a.mcap").unlink()
     assert [e["file"] for e in build_cache(grown)["episodes"]] == ["b.mcap"]
     assert sorted(p.name for p in (grown / "cache.parts").iterdir()) == ["b"]  # the gone episode's part too
+
+
+def test_the_cache_places_targets_by_the_rule_asked_for_and_rebuilds_for_another(tmp_path: Path) -> None:
+    turning = RouteJob(net="town02", seed=2, route_length_m=150.0, traffic="light")  # 200 m with a right turn
+    expert = ExpertAgent()
+    with Recorder(tmp_path / "a.mcap", expert) as recorder:
+        run_route(turning, expert, [recorder])
+    episode = read_episode(tmp_path / "a.mcap")
+    route = rebuilt_route(episode.info)
+    targets = {rule: episode.with_targets_of(with_target_rule(route, rule)).states for rule in TARGET_RULES}
+    columns = [COLUMNS["target_x_m"], COLUMNS["target_y_m"]]
+    assert (targets["approaches"][:, columns] != targets["junctions"][:, columns]).any(axis=1).mean() > 0.05
+    for rule in ("approaches", "junctions"):
+        assert build_cache(tmp_path, target_rule=rule)["target_rule"] == rule
+        np.testing.assert_array_equal(np.load(tmp_path / "cache" / "states.npy"), targets[rule])
 
 
 def test_samples_never_take_labels_from_a_perturbation_but_keep_the_recovery(perturbed: Path) -> None:

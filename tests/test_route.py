@@ -16,7 +16,7 @@ import sumolib
 from metdrive_sumo.data.features import to_ego_frame
 from metdrive_sumo.types import Command
 from metdrive_sumo.world.route import (RouteError, nearest_index, plan_route, random_route, route_lane_ids,
-                                       route_through)
+                                       route_through, with_target_rule)
 
 BIN = Path(sys.executable).parent
 
@@ -99,6 +99,20 @@ def test_commands_at_a_grid_junction(net: sumolib.net.Net, goal: str, command: C
     goal_lane = net.getLane(route.lane_ids[-1]).getShape()
     np.testing.assert_allclose(route.points_xy_m[0], start_lane[0])
     np.testing.assert_allclose(route.target_xy_m[-1], goal_lane[-1])
+
+
+@pytest.mark.parametrize(("goal", "moves"), [("B1C1", True), ("B1B2", False)])
+def test_the_approach_rule_moves_a_turn_target_past_the_junction_20_m_before_it(
+        net: sumolib.net.Net, goal: str, moves: bool) -> None:
+    route = plan_route(net, "B0B1", goal)
+    old = with_target_rule(route, "approaches")
+    assert with_target_rule(route, "junctions") is route
+    first = int(np.flatnonzero([lane_id.startswith(":B1_") for lane_id in route.lane_ids])[0])
+    np.testing.assert_array_equal(old.target_xy_m, old.points_xy_m[old.target_point_index])
+    assert (first - 20 in old.target_point_index) == moves  # the right turn's approach starts a target ...
+    assert (first in old.target_point_index) != moves  # ... instead of the junction's entry; straight: unchanged
+    with pytest.raises(ValueError, match="unknown target rule"):
+        with_target_rule(route, "nearest")
 
 
 def test_a_bend_without_choice_is_lane_follow(net: sumolib.net.Net) -> None:

@@ -93,6 +93,15 @@ def test_the_closed_loop_feeds_the_network_exactly_what_training_reads(recorded,
     assert checked == SHADOWED_FRAMES  # every shadowed frame has labels and was compared
 
 
+def test_the_input_spec_carries_the_target_rule_and_older_checkpoints_read_as_the_junction_rule() -> None:
+    older = {key: value for key, value in InputSpec().to_dict().items() if key != "target_rule"}
+    assert InputSpec.from_checkpoint_extra({INPUT_SPEC_KEY: older}, "old.pt").target_rule == "junctions"
+    spec = InputSpec(target_rule="approaches")
+    assert InputSpec.from_checkpoint_extra({INPUT_SPEC_KEY: spec.to_dict()}, "new.pt") == spec
+    with pytest.raises(ValueError, match="unknown target_rule"):
+        InputSpec(target_rule="nearest")
+
+
 def test_history_controls_can_be_the_controllers_on_the_recorded_path(recorded, data) -> None:
     relabelled = open_training_data(recorded[0], model_config("lite"), history_controls="controller")
     assert relabelled.inputs == InputSpec(history_controls="controller")

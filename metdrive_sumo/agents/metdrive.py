@@ -42,6 +42,7 @@ from metdrive_sumo.sensors.lidar import LidarConfig
 from metdrive_sumo.sensors.rig import SensorFrame, SensorRig
 from metdrive_sumo.training.spec import InputSpec
 from metdrive_sumo.types import Control, EgoState, Route, Snapshot
+from metdrive_sumo.world.route import with_target_rule
 
 log = logging.getLogger(__name__)
 
@@ -136,7 +137,7 @@ class MetDriveAgent:
         if net is not self._net:
             self._rig = SensorRig.shared(self.rig_config, net)
             self._net = net
-        self._route = route
+        self._route = with_target_rule(route, self.spec.target_rule)  # as the checkpoint was trained
         self._history: deque[EgoRecord] = deque(maxlen=self.spec.history_rows_for(self.config.history_len))
         self._controller = ControllerState(self.controller_config)
         self._rng = np.random.default_rng(self.seed)

@@ -53,7 +53,7 @@ from metdrive_sumo.data.episode import EpisodeInfo, decode_jpeg_rgb, read_episod
 from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, controller_controls, future_waypoints,
                                          history_features, light_hazards, smooth_controls, target_point_ego)
 from metdrive_sumo.types import Route
-from metdrive_sumo.world.route import RouteError, route_through
+from metdrive_sumo.world.route import RouteError, route_through, with_target_rule
 from metdrive_sumo.world.sumo import read_net
 from metdrive_sumo.world.towns import NetError, resolve_net
 
@@ -95,18 +95,20 @@ def _stat(path: Path) -> dict[str, int]:
     return {"bytes": stat.st_size, "mtime_ns": stat.st_mtime_ns}
 
 
-def _cache_is_current(cache: Path, files: list[Path]) -> bool:
+def _cache_is_current(cache: Path, files: list[Path], target_rule: str) -> bool:
     try:
         manifest = json.loads((cache / "manifest.json").read_text())
     except (OSError, ValueError):
         return False
     recorded = [(e["file"], e["bytes"], e["mtime_ns"]) for e in manifest.get("episodes", [])]
-    return manifest.get("format") == CACHE_FORMAT and recorded == [
+    return (manifest.get("format"), manifest.get("target_rule")) == (CACHE_FORMAT, target_rule) and recorded == [
         (f.name, *_stat(f).values()) for f in files]
 
 
-def build_cache(folder: str | Path, force: bool = False, workers: int = 2) -> dict[str, Any]:
-    """Build (or reuse) the folder's cache and return its manifest.
+def build_cache(folder: str | Path, force: bool = False, workers: int = 2,
+                target_rule: str = "junctions") -> dict[str, Any]:
+    """Build (or reuse) the folder's cache and return its manifest; targets by ``target_rule``
+    (world.route.with_target_rule; a cache of the other rule is rebuilt).
 
     Each episode is first decoded into a part of its own (``DIR/cache.parts/<file stem>/``, ``workers``
     processes at a time) that is kept while its file is unchanged, so a folder that gains episodes (a
@@ -114,17 +116,17 @@ def build_cache(folder: str | Path, force: bool = False, workers: int = 2) -> di
     folder = Path(folder)
     files = episode_files(folder)
     cache = folder / CACHE_DIR
-    if not force and _cache_is_current(cache, files):
+    if not force and _cache_is_current(cache, files, target_rule):
         return json.loads((cache / "manifest.json").read_text())
     parts = folder / PARTS_DIR
     parts.mkdir(exist_ok=True)
     for gone in {part.name for part in parts.iterdir()} - {path.stem for path in files}:
         shutil.rmtree(parts / gone, ignore_errors=True)  # an episode no longer in the folder, or a crashed build's
-    stale = [path for path in files if force or not _part_is_current(parts / path.stem, path)]
+    stale = [path for path in files if force or not _part_is_current(parts / path.stem, path, target_rule)]
     if stale:
         with ProcessPoolExecutor(max_workers=max(1, min(workers, len(stale))),
                                  mp_context=multiprocessing.get_context("spawn")) as pool:
-            list(pool.map(_write_part, stale, [parts] * len(stale)))
+            list(pool.map(_write_part, stale, [parts] * len(stale), [target_rule] * len(stale)))
     staging = Path(tempfile.mkdtemp(dir=folder, prefix=".cache-"))
     staging.chmod(0o755)
     try:
@@ -149,21 +151,21 @@ def _net(spec: str) -> sumolib.net.Net:
     return read_net(resolve_net(spec))
 
 
-def _part_is_current(part: Path, path: Path) -> bool:
+def _part_is_current(part: Path, path: Path, target_rule: str) -> bool:
     try:
         info = json.loads((part / "part.json").read_text())
     except (OSError, ValueError):
         return False
-    return info.get("format") == CACHE_FORMAT and (info["episode"]["bytes"], info["episode"]["mtime_ns"]) == tuple(
+    return (info.get("format"), info.get("target_rule")) == (CACHE_FORMAT, target_rule) and (info["episode"]["bytes"], info["episode"]["mtime_ns"]) == tuple(
         _stat(path).values())
 
 
-def _write_part(path: Path, parts: Path) -> None:
+def _write_part(path: Path, parts: Path, target_rule: str) -> None:
     """Decode one episode into ``parts/<stem>/``: the cache's files for its frames alone."""
     compressor = zstandard.ZstdCompressor(level=3)
     stat = _stat(path)  # before reading: a file replaced meanwhile makes the part stale, not wrong
     episode = read_episode(path)
-    episode = episode.with_targets_of(rebuilt_route(episode.info))
+    episode = episode.with_targets_of(with_target_rule(rebuilt_route(episode.info), target_rule))
     rig = episode.rig
     staging = Path(tempfile.mkdtemp(dir=parts, prefix=f".{path.stem}-"))
     try:
@@ -184,7 +186,7 @@ def _write_part(path: Path, parts: Path) -> None:
                 light_hazards(episode.states, episode.light_states, episode.light_distances_m))
         np.save(staging / "camera_index.npy", np.array(camera_offsets, dtype=np.int64))
         np.save(staging / "bev_index.npy", np.array(bev_offsets, dtype=np.int64))
-        info = {"format": CACHE_FORMAT, "policy_hz": episode.info.policy_hz,
+        info = {"format": CACHE_FORMAT, "target_rule": target_rule, "policy_hz": episode.info.policy_hz,
                 "image_shape_hwc": list(decode_jpeg_rgb(episode.camera_jpeg[0]).shape),
                 "rig": {"camera": asdict(rig.camera), "lidar": asdict(rig.lidar), "bev": asdict(rig.bev)},
                 "bev_shape_chw": list(rig.bev.shape), "bev_max_count": rig.bev.max_count,
@@ -221,7 +223,7 @@ def _join_parts(staging: Path, parts: list[Path]) -> dict[str, Any]:
     np.save(staging / "episodes.npy", starts.astype(np.int64))
     episodes = [{**info["episode"], "first_frame": int(start)} for info, start in zip(infos, starts)]
     manifest = {
-        "format": CACHE_FORMAT,
+        "format": CACHE_FORMAT, "target_rule": first["target_rule"],
         "content_hash": content_hash([(e["file"], e["sha256"]) for e in episodes]),
         "frames": int(starts[-1]), "policy_hz": first["policy_hz"], "image_shape_hwc": first["image_shape_hwc"],
         "bev_shape_chw": first["bev_shape_chw"], "bev_max_count": first["bev_max_count"], "rig": first["rig"],
@@ -242,7 +244,8 @@ class EpisodeDataset(torch.utils.data.Dataset):
     ``control_smoothing_rows`` > 1 averages the history's controls (features.smooth_controls).
     ``history_controls``: "recorded" keeps the controls the recording applied; "controller" replaces them
     by TransFuser's controller following the recorded path (features.controller_controls), which is
-    what a learned agent's history holds in the closed loop.
+    what a learned agent's history holds in the closed loop. ``target_rule`` places the target points
+    (world.route.with_target_rule).
 
     Attributes: ``manifest`` (the cache's manifest.json), ``content_hash``, ``frames`` ((S,) global
     frame of each sample), ``starts`` ((E + 1,) first frame of each episode, then N), ``states``
@@ -251,9 +254,9 @@ class EpisodeDataset(torch.utils.data.Dataset):
 
     def __init__(self, folder: str | Path, history_len: int = 8, history_dt_s: float = 0.5,
                  num_waypoints: int = 4, waypoint_dt_s: float = 0.5, control_smoothing_rows: int = 1,
-                 history_controls: str = "recorded") -> None:
+                 history_controls: str = "recorded", target_rule: str = "junctions") -> None:
         self.folder = Path(folder)
-        self.manifest = build_cache(self.folder)
+        self.manifest = build_cache(self.folder, target_rule=target_rule)
         self.cache = self.folder / CACHE_DIR
         rate = self.manifest["policy_hz"]
         self.history_len = history_len

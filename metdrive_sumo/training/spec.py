@@ -10,6 +10,7 @@ from metdrive_sumo.data.features import HISTORY_CONTROLS
 from metdrive_sumo.model.checkpoint import CheckpointError
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS, RigConfig
+from metdrive_sumo.world.route import TARGET_RULES
 
 INPUT_SPEC_KEY = "inputs"  # where the spec lives in a checkpoint's ``extra``
 RECORDED_JPEG_QUALITY = 90  # data.recorder.Recorder's default: the camera images of the datasets
@@ -24,7 +25,8 @@ class InputSpec:
     (features.smooth_controls); the model's own config fixes their count (``history_len``) and the
     waypoint spacing. Training images went through JPEG at ``jpeg_quality`` (0: raw renders).
     ``history_controls`` says where training took the history's controls from (features.HISTORY_CONTROLS);
-    in the closed loop they are always the controls the agent applied.
+    in the closed loop they are always the controls the agent applied. ``target_rule`` placed the
+    target points in training, and the agent places them alike (world.route.with_target_rule).
     """
 
     sensor_preset: str = "lite"
@@ -33,8 +35,11 @@ class InputSpec:
     control_smoothing_rows: int = 1
     jpeg_quality: int = RECORDED_JPEG_QUALITY
     history_controls: str = "recorded"
+    target_rule: str = "junctions"
 
     def __post_init__(self) -> None:
+        if self.target_rule not in TARGET_RULES:
+            raise ValueError(f"unknown target_rule {self.target_rule!r}; choose one of {', '.join(TARGET_RULES)}")
         if self.history_controls not in HISTORY_CONTROLS:
             raise ValueError(f"unknown history_controls {self.history_controls!r}; choose one of "
                              f"{', '.join(HISTORY_CONTROLS)}")

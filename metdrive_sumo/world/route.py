@@ -13,6 +13,7 @@ from __future__ import annotations
 import heapq
 import math
 from collections.abc import Sequence
+from dataclasses import replace
 from itertools import pairwise
 
 import numpy as np
@@ -339,6 +340,23 @@ def _extend_turn_approaches(commands: np.ndarray) -> None:
             lo = max(start - approach, 0)
             other = np.flatnonzero(~follow[lo:start])
             commands[lo + (other[-1] + 1 if len(other) else 0):start] = commands[start]
+
+
+TARGET_RULES = ("junctions", "approaches")
+
+
+def with_target_rule(route: Route, rule: str) -> Route:
+    """``route`` with its sparse targets placed by ``rule``: "junctions" (as planned: at each junction's
+    entry and exit, as CARLA's downsampled route) or "approaches" (sessions 1-6: at the command changes
+    once each turn's command covers its ``APPROACH_M`` approach, so a turn's target moves past the
+    junction that far before it; straight crossings keep theirs at the entry)."""
+    if rule not in TARGET_RULES:
+        raise ValueError(f"unknown target rule {rule!r}; choose one of {', '.join(TARGET_RULES)}")
+    if rule == "junctions":
+        return route
+    index = _target_indices(route.commands)
+    return replace(route, target_xy_m=route.points_xy_m[index], target_commands=route.commands[index],
+                   target_point_index=index)
 
 
 def _target_indices(commands: np.ndarray) -> np.ndarray:
