@@ -45,7 +45,8 @@ def main() -> None:
         (root / "grow").mkdir()
         first = timed_build(root / "grow", files[:half], args.workers)
         rows.append((f"{half} episodes from nothing, {args.workers} processes", first))
-        rows.append((f"+ {len(files) - half} episodes: the rebuild", timed_build(root / "grow", files[half:], args.workers)))
+        rebuild = timed_build(root / "grow", files[half:], args.workers)
+        rows.append((f"+ {len(files) - half} episodes: the rebuild", rebuild))
     bare = rows[0][1]
     for label, seconds in rows:
         print(f"{label:50s} {seconds:7.1f} s   {seconds / bare:5.2f} x the 1-process build")

@@ -77,9 +77,8 @@ def lidar_obstacle_in_corridor(points_xyzi: np.ndarray, waypoints_ego: np.ndarra
     """True if sensor-frame LiDAR returns at road-user height lie within ``corridor_half_width_m`` of
     :func:`corridor_centre_line`: the LiDAR brake, which needs no auxiliary head. Points, not grid
     cells, so that a queue beside the lane is told from one in it to the decimetre."""
-    height_m = points_xyzi[:, 2] + lidar.mount_z_m
-    keep = (height_m > config.confirm_min_height_m) & (height_m < config.confirm_max_height_m)
-    points = points_xyzi[keep, :2].astype(np.float64) + (lidar.mount_x_m, lidar.mount_y_m)  # ego frame
+    returns = _road_user_returns(points_xyzi, lidar, config)
+    points = returns[:, :2].astype(np.float64) + (lidar.mount_x_m, lidar.mount_y_m)  # ego frame
     centre = corridor_centre_line(waypoints_ego, speed_mps, ego_length_m, config)
     reach_m = float(np.abs(centre).max()) + config.corridor_half_width_m
     points = points[(np.abs(points) <= reach_m).all(axis=1)]
@@ -89,6 +88,13 @@ def lidar_obstacle_in_corridor(points_xyzi: np.ndarray, waypoints_ego: np.ndarra
     return bool((distance <= config.corridor_half_width_m).any())
 
 
+def _road_user_returns(points_xyzi: np.ndarray, lidar: LidarConfig, config: SafetyConfig) -> np.ndarray:
+    """The sensor-frame returns between ``confirm_min_height_m`` and ``confirm_max_height_m`` above the
+    ground: road users, not the road, kerbs or light heads."""
+    height_m = points_xyzi[:, 2] + lidar.mount_z_m
+    return points_xyzi[(height_m > config.confirm_min_height_m) & (height_m < config.confirm_max_height_m)]
+
+
 def lidar_evidence(points_xyzi: np.ndarray, lidar: LidarConfig, bev: BevConfig,
                    config: SafetyConfig = SafetyConfig()) -> np.ndarray:
     """(rows, cols) bool over the occupancy grid: the cells holding sensor-frame LiDAR returns at
@@ -96,9 +102,8 @@ def lidar_evidence(points_xyzi: np.ndarray, lidar: LidarConfig, bev: BevConfig,
     face). Not sideways: a light pole at the kerb must not confirm a phantom in the lane."""
     _, rows, cols = bev.shape
     rows, cols = rows // OCCUPANCY_DOWNSAMPLE, cols // OCCUPANCY_DOWNSAMPLE
-    height_m = points_xyzi[:, 2] + lidar.mount_z_m
-    keep = (height_m > config.confirm_min_height_m) & (height_m < config.confirm_max_height_m)
-    row, col = (bev.pixel(points_xyzi[keep, :2]) // OCCUPANCY_DOWNSAMPLE).T  # BEV pixel -> occupancy cell
+    returns = _road_user_returns(points_xyzi, lidar, config)
+    row, col = (bev.pixel(returns[:, :2]) // OCCUPANCY_DOWNSAMPLE).T  # BEV pixel -> occupancy cell
     inside = (row >= 0) & (row < rows) & (col >= 0) & (col < cols)
     grid = np.zeros((rows, cols), np.uint8)
     grid[row[inside], col[inside]] = 1
@@ -110,4 +115,3 @@ def obstacle_in_corridor(occupancy_probability: np.ndarray, corridor: np.ndarray
     """True if a predicted occupied cell lies in the corridor (and, given ``evidence``, is confirmed)."""
     occupied = (occupancy_probability > config.occupancy_threshold) & corridor
     return bool((occupied if evidence is None else occupied & evidence).any())
-

@@ -95,14 +95,19 @@ def _stat(path: Path) -> dict[str, int]:
     return {"bytes": stat.st_size, "mtime_ns": stat.st_mtime_ns}
 
 
-def _cache_is_current(cache: Path, files: list[Path], target_rule: str) -> bool:
+def _read_if_made_alike(path: Path, target_rule: str) -> dict[str, Any] | None:
+    """The JSON at ``path`` (a manifest or a part's part.json) if it is of this cache format and rule."""
     try:
-        manifest = json.loads((cache / "manifest.json").read_text())
+        made = json.loads(path.read_text())
     except (OSError, ValueError):
-        return False
-    recorded = [(e["file"], e["bytes"], e["mtime_ns"]) for e in manifest.get("episodes", [])]
-    return (manifest.get("format"), manifest.get("target_rule")) == (CACHE_FORMAT, target_rule) and recorded == [
-        (f.name, *_stat(f).values()) for f in files]
+        return None
+    return made if (made.get("format"), made.get("target_rule")) == (CACHE_FORMAT, target_rule) else None
+
+
+def _cache_is_current(cache: Path, files: list[Path], target_rule: str) -> bool:
+    manifest = _read_if_made_alike(cache / "manifest.json", target_rule)
+    recorded = [(e["file"], e["bytes"], e["mtime_ns"]) for e in manifest["episodes"]] if manifest else None
+    return recorded == [(f.name, *_stat(f).values()) for f in files]
 
 
 def build_cache(folder: str | Path, force: bool = False, workers: int = 2,
@@ -123,8 +128,11 @@ def build_cache(folder: str | Path, force: bool = False, workers: int = 2,
     for gone in {part.name for part in parts.iterdir()} - {path.stem for path in files}:
         shutil.rmtree(parts / gone, ignore_errors=True)  # an episode no longer in the folder, or a crashed build's
     stale = [path for path in files if force or not _part_is_current(parts / path.stem, path, target_rule)]
-    if stale:
-        with ProcessPoolExecutor(max_workers=max(1, min(workers, len(stale))),
+    if min(workers, len(stale)) <= 1:  # no process to start for a single episode
+        for path in stale:
+            _write_part(path, parts, target_rule)
+    else:
+        with ProcessPoolExecutor(max_workers=min(workers, len(stale)),
                                  mp_context=multiprocessing.get_context("spawn")) as pool:
             list(pool.map(_write_part, stale, [parts] * len(stale), [target_rule] * len(stale)))
     staging = Path(tempfile.mkdtemp(dir=folder, prefix=".cache-"))
@@ -152,12 +160,8 @@ def _net(spec: str) -> sumolib.net.Net:
 
 
 def _part_is_current(part: Path, path: Path, target_rule: str) -> bool:
-    try:
-        info = json.loads((part / "part.json").read_text())
-    except (OSError, ValueError):
-        return False
-    return (info.get("format"), info.get("target_rule")) == (CACHE_FORMAT, target_rule) and (info["episode"]["bytes"], info["episode"]["mtime_ns"]) == tuple(
-        _stat(path).values())
+    info = _read_if_made_alike(part / "part.json", target_rule)
+    return info is not None and (info["episode"]["bytes"], info["episode"]["mtime_ns"]) == tuple(_stat(path).values())
 
 
 def _write_part(path: Path, parts: Path, target_rule: str) -> None:
@@ -205,7 +209,7 @@ def _join_parts(staging: Path, parts: list[Path]) -> dict[str, Any]:
     """Put the episodes' parts end to end as the folder's cache in ``staging``; return its manifest."""
     infos = [json.loads((part / "part.json").read_text()) for part in parts]
     first = infos[0]
-    for part, info in zip(parts, infos):
+    for info in infos:
         if (info["rig"], info["policy_hz"]) != (first["rig"], first["policy_hz"]):
             raise DatasetError(f"{info['episode']['file']}: recorded with another sensor rig or policy rate "
                                f"than {first['episode']['file']}")
