@@ -141,7 +141,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="the history's steer/throttle: TransFuser's controller on the recorded path, as in the "
                             "closed loop (default), or the recorded ones")
     train.add_argument("--target-rule", choices=TARGET_RULES, default="junctions",
-                       help="where the target points lie: at each junction's entry and exit (default), or, as until "
+                       help="where the target points lie: at each junction's entry and exit (default; "
+                            "junctions-7.5m hands each on 7.5 m before it is reached, not 4 m), or, as until "
                             "session 6, past a turn's junction from 20 m before it (the agent then does the same)")
 
     pipeline = commands.add_parser("pipeline", help="collect + train + install: an empty folder to a checkpoint")

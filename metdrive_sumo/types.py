@@ -122,6 +122,7 @@ class Route:
     target_xy_m: np.ndarray  # (M, 2) sparse target points, the last one is the goal
     target_commands: np.ndarray  # (M,) int8
     target_point_index: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # (M,) dense index
+    target_handover_m: float = 4.0  # a target is handed on once it is nearer than this along the route
 
     @property
     def length_m(self) -> float:

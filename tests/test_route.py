@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import sumolib
 
-from metdrive_sumo.data.features import to_ego_frame
+from metdrive_sumo.data.features import next_target, to_ego_frame
 from metdrive_sumo.types import Command
 from metdrive_sumo.world.route import (RouteError, nearest_index, plan_route, random_route, route_lane_ids,
                                        route_through, with_target_rule)
@@ -113,6 +113,18 @@ def test_the_approach_rule_moves_a_turn_target_past_the_junction_20_m_before_it(
     assert (first in old.target_point_index) != moves  # ... instead of the junction's entry; straight: unchanged
     with pytest.raises(ValueError, match="unknown target rule"):
         with_target_rule(route, "nearest")
+
+
+def test_the_7_5_m_rule_keeps_the_junction_targets_and_hands_each_on_7_5_m_before_it(net: sumolib.net.Net) -> None:
+    route = plan_route(net, "B0B1", "B1C1")
+    early = with_target_rule(route, "junctions-7.5m")
+    np.testing.assert_array_equal(early.target_xy_m, route.target_xy_m)
+    entry = int(np.flatnonzero([lane_id.startswith(":B1_") for lane_id in route.lane_ids])[0])
+    entry_target = int(np.flatnonzero(route.target_point_index == entry)[0])
+    five_m_before = entry - 5  # where a car waiting at the stop line has its centre
+    np.testing.assert_array_equal(next_target(route, five_m_before)[0], route.target_xy_m[entry_target])
+    np.testing.assert_array_equal(next_target(early, five_m_before)[0], route.target_xy_m[entry_target + 1])
+    np.testing.assert_array_equal(next_target(early, entry - 8)[0], route.target_xy_m[entry_target])
 
 
 def test_a_bend_without_choice_is_lane_follow(net: sumolib.net.Net) -> None:

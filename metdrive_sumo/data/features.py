@@ -16,6 +16,7 @@ import numpy as np
 
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, waypoints_to_control
 from metdrive_sumo.types import RED_LETTERS, YELLOW_LETTERS, Route
+from metdrive_sumo.world.route import POINT_SPACING_M
 
 HISTORY_FEATURES = ("theta_rad", "steer", "throttle", "dx", "dy")  # the temporal branch's input channels
 HISTORY_CONTROLS = ("controller", "recorded")  # where training takes the history's controls from
@@ -138,8 +139,9 @@ def future_waypoints(states: np.ndarray, current: int, count: int, stride: int) 
 
 def next_target(route: Route, route_index: int) -> tuple[np.ndarray, int]:
     """The route's next sparse target point ahead of a dense route index (world xy) and its command,
-    as the leaderboard hands them to an agent: the first target at least 4 m ahead, else the goal."""
-    ahead = np.flatnonzero(route.target_point_index >= route_index + 4)
+    as the leaderboard hands them to an agent: the first target at least ``route.target_handover_m``
+    ahead along the route, else the goal."""
+    ahead = np.flatnonzero(route.target_point_index >= route_index + route.target_handover_m / POINT_SPACING_M)
     k = int(ahead[0]) if len(ahead) else len(route.target_xy_m) - 1
     return route.target_xy_m[k], int(route.target_commands[k])
 

@@ -342,18 +342,23 @@ def _extend_turn_approaches(commands: np.ndarray) -> None:
             commands[lo + (other[-1] + 1 if len(other) else 0):start] = commands[start]
 
 
-TARGET_RULES = ("junctions", "approaches")
+TARGET_RULES = ("junctions", "approaches", "junctions-7.5m")
+LEADERBOARD_HANDOVER_M = 7.5  # TransFuser's route planner hands a target on within its min_distance of 7.5 m
 
 
 def with_target_rule(route: Route, rule: str) -> Route:
     """``route`` with its sparse targets placed by ``rule``: "junctions" (as planned: at each junction's
     entry and exit, as CARLA's downsampled route) or "approaches" (sessions 1-6: at the command changes
     once each turn's command covers its ``APPROACH_M`` approach, so a turn's target moves past the
-    junction that far before it; straight crossings keep theirs at the entry)."""
+    junction that far before it; straight crossings keep theirs at the entry) or "junctions-7.5m" (the
+    junction targets, each handed on ``LEADERBOARD_HANDOVER_M`` before it is reached instead of 4 m: a
+    car waiting at a stop line, its centre about 5 m before it, then always holds the junction's exit)."""
     if rule not in TARGET_RULES:
         raise ValueError(f"unknown target rule {rule!r}; choose one of {', '.join(TARGET_RULES)}")
     if rule == "junctions":
         return route
+    if rule == "junctions-7.5m":
+        return replace(route, target_handover_m=LEADERBOARD_HANDOVER_M)
     index = _target_indices(route.commands)
     return replace(route, target_xy_m=route.points_xy_m[index], target_commands=route.commands[index],
                    target_point_index=index)
