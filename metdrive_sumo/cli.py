@@ -140,10 +140,10 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                        help="the history's steer/throttle: TransFuser's controller on the recorded path, as in the "
                             "closed loop (default), or the recorded ones")
-    train.add_argument("--target-rule", choices=TARGET_RULES, default="junctions",
-                       help="where the target points lie: at each junction's entry and exit (default; "
-                            "junctions-7.5m hands each on 7.5 m before it is reached, not 4 m), or, as until "
-                            "session 6, past a turn's junction from 20 m before it (the agent then does the same)")
+    train.add_argument("--target-rule", choices=TARGET_RULES, default="junctions-7.5m",
+                       help="where the target points lie: at each junction's entry and exit, each handed on 7.5 m "
+                            "before it is reached (default; junctions: 4 m), or, as until session 6, past a turn's "
+                            "junction from 20 m before it (the agent then does the same)")
 
     pipeline = commands.add_parser("pipeline", help="collect + train + install: an empty folder to a checkpoint")
     pipeline.add_argument("--out", type=Path, required=True, help="episodes in OUT/episodes, training in OUT/MODEL")
@@ -162,7 +162,7 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--viewpoint-shift", type=float, default=0.0, metavar="P", help="as `train --viewpoint-shift`")
     pipeline.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                           help="as `train --history-controls`")
-    pipeline.add_argument("--target-rule", choices=TARGET_RULES, default="junctions", help="as `train --target-rule`")
+    pipeline.add_argument("--target-rule", choices=TARGET_RULES, default="junctions-7.5m", help="as `train --target-rule`")
     pipeline.add_argument("--dagger-rounds", type=int, default=0,
                           help="rounds of learner-driven collection and fine-tuning after the first training")
     pipeline.add_argument("--dagger-epochs", type=int, default=1, help="fine-tuning epochs per DAgger round")
