@@ -240,7 +240,8 @@ def test_the_cache_places_targets_by_the_rule_asked_for_and_rebuilds_for_another
     targets = {rule: episode.with_targets_of(with_target_rule(route, rule)).states for rule in TARGET_RULES}
     columns = [COLUMNS["target_x_m"], COLUMNS["target_y_m"]]
     assert (targets["approaches"][:, columns] != targets["junctions"][:, columns]).any(axis=1).mean() > 0.05
-    for rule in ("approaches", "junctions"):
+    assert (targets["junctions-7.5m"][:, columns] != targets["junctions"][:, columns]).any()  # handed on earlier
+    for rule in TARGET_RULES:
         assert build_cache(tmp_path, target_rule=rule)["target_rule"] == rule
         np.testing.assert_array_equal(np.load(tmp_path / "cache" / "states.npy"), targets[rule])
 
