@@ -163,8 +163,9 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                           help="as `train --history-controls`")
     pipeline.add_argument("--target-rule", choices=TARGET_RULES, default="junctions-7.5m", help="as `train --target-rule`")
-    pipeline.add_argument("--dagger-rounds", type=int, default=0,
-                          help="rounds of learner-driven collection and fine-tuning after the first training")
+    pipeline.add_argument("--dagger-rounds", type=int, default=1,
+                          help="rounds of learner-driven collection and fine-tuning after the first training "
+                               "(default 1: the shipped recipe)")
     pipeline.add_argument("--dagger-epochs", type=int, default=1, help="fine-tuning epochs per DAgger round")
     pipeline.add_argument("--install", type=Path, metavar="PT", help="copy the best checkpoint here")
 
