@@ -3,7 +3,9 @@
 For each seeded route (the jobs `eval --nets NET --seed S` runs), every collision is printed with
 the ego's speed and its signed offset from the route's centre line (+ left, metres), and the other
 actor's heading relative to the ego's and its speed. Per route it also prints the lateral sway: the
-share of moving frames (over 1 m/s) more than 1 m off the centre line. The tally at the end counts
+share of moving frames (over 1 m/s) more than 1 m off the centre line, the mean signed and absolute
+offset, and for a learned agent the mean absolute offset of its predicted wp1 (the same measure,
+taken where that waypoint lies in the world). The tally at the end counts
 vehicle collisions with the ego more than 0.75 m left of its lane centre, those with actors heading
 the other way (over 120°), and collisions with static obstacles more than 0.75 m right of it.
 
@@ -26,7 +28,9 @@ from metdrive_sumo.cli import add_agent_options, agent_spec
 from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.evaluation.suite import random_route_jobs
+from metdrive_sumo.agents.base import Agent
 from metdrive_sumo.types import Control, Route, Snapshot
+from metdrive_sumo.world.route import nearest_index
 from metdrive_sumo.world.sumo import SumoWorld
 
 OFF_LANE_M = 0.75  # a collision this far off the lane centre counts as a lateral one
@@ -46,11 +50,14 @@ class Collision:
 
 
 class Anatomy:
-    """A loop callback that keeps each collision's circumstances and the moving frames' offsets."""
+    """A loop callback that keeps each collision's circumstances and the moving frames' offsets
+    (the ego's, and its predicted wp1's if the agent is a learned one)."""
 
-    def __init__(self) -> None:
+    def __init__(self, agent: Agent) -> None:
+        self.agent = agent
         self.collisions: list[Collision] = []
         self.moving_offsets_m: list[float] = []
+        self.moving_wp1_offsets_m: list[float] = []
 
     def on_start(self, job: RouteJob, world: SumoWorld) -> None:
         self.route: Route = world.route
@@ -59,12 +66,23 @@ class Anatomy:
         offset_m = self.route.offset_m(snapshot.route_index, snapshot.ego.x_m, snapshot.ego.y_m)
         if snapshot.ego.speed_mps > 1.0:
             self.moving_offsets_m.append(offset_m)
+            waypoints = getattr(self.agent, "last_waypoints", None)
+            if waypoints is not None:
+                self.moving_wp1_offsets_m.append(self._wp1_offset_m(snapshot, waypoints[1]))
         for infraction in infractions:
             if infraction.key.startswith("collisions"):
                 self.collisions.append(self._collision(snapshot, infraction, offset_m))
 
     def on_end(self, record: RouteRecord) -> None:
         pass
+
+    def _wp1_offset_m(self, snapshot: Snapshot, wp1_ego_m: np.ndarray) -> float:
+        """Signed offset from the centre line of wp1 (ego frame: x forward, y left) placed in the world."""
+        ego = snapshot.ego
+        cos, sin = math.cos(ego.heading_rad), math.sin(ego.heading_rad)
+        xy_m = np.array([ego.x_m + cos * wp1_ego_m[0] - sin * wp1_ego_m[1],
+                         ego.y_m + sin * wp1_ego_m[0] + cos * wp1_ego_m[1]])
+        return self.route.offset_m(nearest_index(self.route, xy_m, snapshot.route_index), *xy_m)
 
     @staticmethod
     def _collision(snapshot: Snapshot, infraction: Infraction, offset_m: float) -> Collision:
@@ -78,12 +96,25 @@ class Anatomy:
                          heading_deg, speed_mps)
 
 
-def anatomy_of(job: RouteJob, spec: AgentSpec) -> tuple[str, float, list[Collision]]:
-    """(route id, sway share, collisions) of one route, run in this process."""
-    anatomy = Anatomy()
-    run_route(job, make_agent(spec), [anatomy])
-    offsets = np.abs(np.array(anatomy.moving_offsets_m))
-    return job.route_id, float(np.mean(offsets > SWAY_M)) if len(offsets) else 0.0, anatomy.collisions
+def anatomy_of(job: RouteJob, spec: AgentSpec) -> tuple[str, Anatomy]:
+    """(route id, what the callback kept) of one route, run in this process."""
+    agent = make_agent(spec)
+    anatomy = Anatomy(agent)
+    run_route(job, agent, [anatomy])
+    anatomy.agent = None  # the callback goes back to the parent process; the agent need not
+    return job.route_id, anatomy
+
+
+def sway_line(anatomy: Anatomy) -> str:
+    """The moving frames' lateral sway of one route, one line."""
+    offsets = np.array(anatomy.moving_offsets_m)
+    if not len(offsets):
+        return "never moving"
+    line = (f"{np.mean(np.abs(offsets) > SWAY_M):.0%} of moving frames > {SWAY_M:.0f} m off centre, "
+            f"mean offset {offsets.mean():+.2f} m, mean |offset| {np.abs(offsets).mean():.2f} m")
+    if anatomy.moving_wp1_offsets_m:
+        line += f", wp1's mean |offset| {np.abs(anatomy.moving_wp1_offsets_m).mean():.2f} m"
+    return line
 
 
 def main() -> None:
@@ -100,10 +131,10 @@ def main() -> None:
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(args.workers, mp_context=context, max_tasks_per_child=1) as pool:
         results = list(pool.map(anatomy_of, jobs, [spec] * len(jobs)))
-    everything = [c for _, _, collisions in results for c in collisions]
-    for route_id, sway, collisions in results:
-        print(f"{route_id}: {len(collisions)} collisions, {sway:.0%} of moving frames > {SWAY_M:.0f} m off centre")
-        for c in collisions:
+    everything = [c for _, anatomy in results for c in anatomy.collisions]
+    for route_id, anatomy in results:
+        print(f"{route_id}: {len(anatomy.collisions)} collisions, {sway_line(anatomy)}")
+        for c in anatomy.collisions:
             other = ("static" if c.relative_heading_deg is None
                      else f"heading {c.relative_heading_deg:+4.0f} deg at {c.other_speed_mps:4.1f} m/s")
             print(f"  t={c.time_s:6.1f} s  {c.key:22s} {c.other_id:14s} ego {c.ego_speed_mps:4.1f} m/s "
