@@ -5,7 +5,11 @@ the ego's speed and its signed offset from the route's centre line (+ left, metr
 actor's heading relative to the ego's and its speed. Per route it also prints the lateral sway: the
 share of moving frames (over 1 m/s) more than 1 m off the centre line, the mean signed and absolute
 offset, and for a learned agent the mean absolute offset of its predicted wp1 (the same measure,
-taken where that waypoint lies in the world). The tally at the end counts
+taken where that waypoint lies in the world) and its re-centring slope: the least-squares slope of
+wp1's offset on the ego's at the same step (1: the plan runs parallel to the centre line wherever
+the ego is; 0: it leads straight back to it). The two means alone cannot tell these apart: a car
+that tracks its plan has wp1's offset a second later, so over a route the means agree either way.
+The tally at the end counts
 vehicle collisions with the ego more than 0.75 m left of its lane centre, those with actors heading
 the other way (over 120°), and collisions with static obstacles more than 0.75 m right of it.
 
@@ -113,7 +117,9 @@ def sway_line(anatomy: Anatomy) -> str:
     line = (f"{np.mean(np.abs(offsets) > SWAY_M):.0%} of moving frames > {SWAY_M:.0f} m off centre, "
             f"mean offset {offsets.mean():+.2f} m, mean |offset| {np.abs(offsets).mean():.2f} m")
     if anatomy.moving_wp1_offsets_m:
-        line += f", wp1's mean |offset| {np.abs(anatomy.moving_wp1_offsets_m).mean():.2f} m"
+        wp1 = np.array(anatomy.moving_wp1_offsets_m)
+        slope = np.cov(offsets, wp1)[0, 1] / max(offsets.var(ddof=1), 1e-9) if len(wp1) == len(offsets) > 1 else math.nan
+        line += f", wp1's mean |offset| {np.abs(wp1).mean():.2f} m, re-centring slope {slope:.2f}"
     return line
 
 

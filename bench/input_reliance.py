@@ -5,6 +5,13 @@ replaced by another sample's, and the waypoint ADE is printed beside the real-in
 validation samples and on the eventful ones (those that slow down, start off or turn). An input
 whose shuffling leaves the ADE unchanged is one the model ignores.
 
+Then the lateral response: moving validation samples (over 3 m/s) are re-viewed from 1 m to the
+left and to the right (``training.viewpoint.view_from``, no turn), and the mean change of the
+predicted wp1's lateral coordinate per metre of shift is printed with every input moved, with only
+the sensors (image and BEV) moved and with only the target point moved, beside the label's own
+change (the recorded path pulled back over 10 m). A plan that re-centres answers about as its label
+does; one that answers to the target point alone cannot see its lane.
+
     python bench/input_reliance.py --checkpoint checkpoints/metdrive-lite.pt --data DIR
 """
 
@@ -17,8 +24,10 @@ import numpy as np
 import torch
 
 from metdrive_sumo.model.checkpoint import load_checkpoint
+from metdrive_sumo.sensors import RigConfig
 from metdrive_sumo.training.data import collate, open_training_data
 from metdrive_sumo.training.spec import InputSpec
+from metdrive_sumo.training.viewpoint import view_from
 
 Batch = dict[str, torch.Tensor]
 
@@ -33,6 +42,10 @@ def _shuffled(key: str, channels: slice | None = None) -> Callable[[Batch, torch
         return {**batch, key: values}
     return shuffle
 
+
+LATERAL_SHIFT_M = 1.0
+MOVING_MPS = 3.0
+REJOIN_M = 10.0  # training.viewpoint.ViewpointShift's default
 
 INPUTS = {"image": _shuffled("image"), "bev": _shuffled("bev"), "target point": _shuffled("target_point"),
           "steer+throttle history": _shuffled("history", slice(1, 3))}
@@ -50,7 +63,7 @@ def main() -> None:
     model.eval()
     spec = InputSpec.from_checkpoint_extra(extra, args.checkpoint)  # the inputs as the checkpoint was trained
     data = open_training_data(args.data, config, spec.history_stride * spec.policy_dt_s, spec.control_smoothing_rows,
-                              spec.history_controls)
+                              spec.history_controls, spec.target_rule)
     held_out = set(extra["dataset"]["val_episodes"])
     rows = np.array([i for i, episode in enumerate(data.episodes) if episode in held_out])
     rng = np.random.default_rng(args.seed)
@@ -66,6 +79,32 @@ def main() -> None:
             shuffled = {key: ade(shuffle(batch, order)) for key, shuffle in INPUTS.items()}
         print(f"  {name} ({len(picked)} samples): real {real:.3f}  "
               + "  ".join(f"{key} {value:.3f} ({value / real:.2f}x)" for key, value in shuffled.items()))
+    moving = []
+    for i in rng.permutation(rows):
+        sample = data.samples[int(i)]
+        if float(sample["speed_mps"]) > MOVING_MPS:
+            moving.append(sample)
+        if len(moving) == args.samples:
+            break
+    batch = collate(moving)
+    print(f"  lateral response, wp1 y per metre of shift ({len(batch['waypoints'])} moving samples): "
+          + "  ".join(f"{key} {value:+.2f}" for key, value in lateral_response(model, batch, spec.rig_config(config)).items()))
+
+
+def lateral_response(model: torch.nn.Module, batch: Batch, rig: RigConfig) -> dict[str, float]:
+    """Mean change of wp1's lateral coordinate per metre of a sideways re-view, left and right averaged."""
+    count = len(batch["waypoints"])
+    with torch.no_grad():
+        base = model(batch)["waypoints"][:, 1, 1]
+        sums = dict.fromkeys(("label", "all inputs", "sensors only", "target point only"), 0.0)
+        for shift_m in (LATERAL_SHIFT_M, -LATERAL_SHIFT_M):
+            moved = view_from(batch, torch.full((count,), shift_m), torch.zeros(count), rig, REJOIN_M)
+            variants = {"all inputs": moved, "sensors only": {**batch, "image": moved["image"], "bev": moved["bev"]},
+                        "target point only": {**batch, "target_point": moved["target_point"]}}
+            sums["label"] += (moved["waypoints"][:, 1, 1] - batch["waypoints"][:, 1, 1]).mean().item() / shift_m
+            for key, inputs in variants.items():
+                sums[key] += (model(inputs)["waypoints"][:, 1, 1] - base).mean().item() / shift_m
+    return {key: value / 2 for key, value in sums.items()}
 
 
 if __name__ == "__main__":

@@ -159,7 +159,8 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--occupancy-weight", type=float, default=0.0, metavar="W", help="as `train --occupancy-weight`")
     pipeline.add_argument("--light-weight", type=float, default=0.0, metavar="W", help="as `train --light-weight`")
     pipeline.add_argument("--history-dropout", type=float, default=0.0, metavar="P", help="as `train --history-dropout`")
-    pipeline.add_argument("--viewpoint-shift", type=float, default=0.0, metavar="P", help="as `train --viewpoint-shift`")
+    pipeline.add_argument("--viewpoint-shift", type=float, default=0.5, metavar="P",
+                          help="as `train --viewpoint-shift` (default 0.5: the shipped recipe)")
     pipeline.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                           help="as `train --history-controls`")
     pipeline.add_argument("--target-rule", choices=TARGET_RULES, default="junctions-7.5m", help="as `train --target-rule`")

@@ -171,6 +171,17 @@ def test_config_round_trips_through_a_plain_dict(tmp_path: Path) -> None:
         model_config("lite", history_len=7)
 
 
+def test_lite_image_feature_keeps_the_grid_and_older_checkpoints_keep_the_global_pool() -> None:
+    lite = build_model("lite")
+    assert lite.config.image_pool_hw == (3, 10)  # the 96x320 image's stride-32 grid, whole
+    assert lite.perception.image_projection.in_features == 64 * 3 * 10
+    before = {k: v for k, v in lite.config.to_dict().items() if k != "image_pool_hw"}  # a pre-session-15 config
+    assert ModelConfig.from_dict(before).image_pool_hw == (1, 1)
+    assert model_config("paper").image_pool_hw == (1, 1)  # TransFuser's global pool
+    with pytest.raises(ValueError, match="image_pool_hw"):
+        model_config("lite", image_pool_hw=(0, 10))
+
+
 def test_bad_input_shape_is_a_clear_error() -> None:
     model = build_model("lite", "metdrive", **SMALL).eval()
     batch = make_batch(model.config, 1)

@@ -34,7 +34,8 @@ VARIANTS = tuple(TEMPORAL_INPUT_BY_VARIANT)
 
 @dataclass(frozen=True)
 class ModelConfig:
-    """Every architecture and loss setting. Defaults are the ``lite`` preset's ``metdrive``.
+    """Every architecture and loss setting. Defaults are the ``lite`` preset's ``metdrive``, except
+    ``image_pool_hw`` (see ``model.presets``), whose default keeps the checkpoints made before it loadable.
 
     Stage lists (``widths``, ``*_depths``) have one entry per ResNet stage (strides 4, 8, 16, 32);
     both encoders share the widths, so fusion needs no channel projections (as ResNet34/18).
@@ -55,6 +56,9 @@ class ModelConfig:
     fusion_stages: int = 2  # transformer fusion after the last this-many stages
     image_anchors: tuple[int, int] = (3, 10)  # the stride-32 grid of the 96x320 image
     lidar_anchors: tuple[int, int] = (4, 4)
+    # the grid the last image map is average-pooled to before its projection to F_g: (1, 1) is
+    # TransFuser's global pool, which keeps no layout, so F_g cannot tell where the lane lies
+    image_pool_hw: tuple[int, int] = (1, 1)
     fusion_layers: int = 1
     fusion_heads: int = 4
     fusion_expansion: int = 4  # feed-forward width = expansion * stage width
@@ -81,7 +85,7 @@ class ModelConfig:
 
     def __post_init__(self) -> None:
         for name in ("image_hw", "bev_hw", "widths", "image_depths", "lidar_depths",
-                     "image_anchors", "lidar_anchors", "join_sizes"):
+                     "image_anchors", "lidar_anchors", "image_pool_hw", "join_sizes"):
             object.__setattr__(self, name, tuple(getattr(self, name)))
         if self.variant not in TEMPORAL_INPUT_BY_VARIANT:
             raise ValueError(f"unknown model variant {self.variant!r}; choose one of {', '.join(VARIANTS)}")
@@ -102,6 +106,8 @@ class ModelConfig:
             raise ValueError("need occupancy_weight >= 0, light_weight >= 0 and occupancy_pos_weight > 0")
         if self.occupancy_weight > 0 and stages < 2:
             raise ValueError("an occupancy head needs at least 2 stages (it adds the second one's map)")
+        if len(self.image_pool_hw) != 2 or min(self.image_pool_hw) < 1:
+            raise ValueError(f"image_pool_hw must be two sizes >= 1, got {self.image_pool_hw}")
         if not self.join_sizes or self.join_sizes[-1] != self.gru_hidden:
             raise ValueError("join_sizes must end with gru_hidden (the GRU's initial hidden state)")
 

@@ -3,8 +3,9 @@
 At each fused stage both feature maps are average-pooled to fixed anchor grids, the joint tokens
 (image then LiDAR, plus a learned positional embedding and optionally a speed embedding) pass
 through self-attention, and the result is upsampled bilinearly and added back to both maps. After
-the last stage each map is globally pooled, projected to ``feature_dim`` and the two are summed:
-that is the geometric feature F_g.
+the last stage the LiDAR map is globally pooled and the image map pooled to ``image_pool_hw``
+(global by default, as TransFuser; the lite preset keeps its 3x10 grid so that F_g knows where the
+lane lines lie), each is projected to ``feature_dim`` and the two are summed: the geometric feature F_g.
 
 With ``occupancy_weight`` > 0 an :class:`OccupancyHead` decodes the fused LiDAR map into a BEV
 occupancy of the other actors, trained against the ground truth (TransFuser's auxiliary BEV task,
@@ -142,7 +143,9 @@ class PerceptionBranch(nn.Module):
         self.lidar_encoder = ResNet(config.bev_channels, config.widths, config.lidar_depths)
         self.first_fused_stage = len(config.widths) - config.fusion_stages
         self.fusions = nn.ModuleList(FusionTransformer(w, config) for w in config.widths[self.first_fused_stage:])
-        self.image_projection = nn.Linear(config.widths[-1], config.feature_dim)
+        self.image_pool_hw = config.image_pool_hw
+        self.image_projection = nn.Linear(config.widths[-1] * config.image_pool_hw[0] * config.image_pool_hw[1],
+                                          config.feature_dim)
         self.lidar_projection = nn.Linear(config.widths[-1], config.feature_dim)
         self.occupancy_head = OccupancyHead(config) if config.occupancy_weight > 0 else None
         self.light_head = LightHead(config) if config.light_weight > 0 else None
@@ -163,7 +166,9 @@ class PerceptionBranch(nn.Module):
                 x_image, x_lidar = self.fusions[index - self.first_fused_stage](x_image, x_lidar, speed)
             if index == OccupancyHead.SKIP_STAGE:
                 lidar_skip = x_lidar
-        image_feature = self.image_projection(x_image.mean(dim=(2, 3)))
+        pooled = (x_image.mean(dim=(2, 3)) if self.image_pool_hw == (1, 1)
+                  else F.adaptive_avg_pool2d(x_image, self.image_pool_hw).flatten(1))
+        image_feature = self.image_projection(pooled)
         lidar_feature = self.lidar_projection(x_lidar.mean(dim=(2, 3)))
         geometric = image_feature + lidar_feature
         aux = {}
