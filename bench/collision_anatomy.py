@@ -27,12 +27,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from metdrive_sumo.agents.base import Agent
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.cli import add_agent_options, agent_spec
 from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.evaluation.suite import random_route_jobs
-from metdrive_sumo.agents.base import Agent
 from metdrive_sumo.types import Control, Route, Snapshot
 from metdrive_sumo.world.route import nearest_index
 from metdrive_sumo.world.sumo import SumoWorld
@@ -118,7 +118,7 @@ def sway_line(anatomy: Anatomy) -> str:
             f"mean offset {offsets.mean():+.2f} m, mean |offset| {np.abs(offsets).mean():.2f} m")
     if anatomy.moving_wp1_offsets_m:
         wp1 = np.array(anatomy.moving_wp1_offsets_m)
-        slope = np.cov(offsets, wp1)[0, 1] / max(offsets.var(ddof=1), 1e-9) if len(wp1) == len(offsets) > 1 else math.nan
+        slope = np.polyfit(offsets, wp1, 1)[0] if len(wp1) == len(offsets) > 1 else math.nan
         line += f", wp1's mean |offset| {np.abs(wp1).mean():.2f} m, re-centring slope {slope:.2f}"
     return line
 

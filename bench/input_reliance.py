@@ -27,7 +27,7 @@ from metdrive_sumo.model.checkpoint import load_checkpoint
 from metdrive_sumo.sensors import RigConfig
 from metdrive_sumo.training.data import collate, open_training_data
 from metdrive_sumo.training.spec import InputSpec
-from metdrive_sumo.training.viewpoint import view_from
+from metdrive_sumo.training.viewpoint import ViewpointShift, view_from
 
 Batch = dict[str, torch.Tensor]
 
@@ -45,7 +45,7 @@ def _shuffled(key: str, channels: slice | None = None) -> Callable[[Batch, torch
 
 LATERAL_SHIFT_M = 1.0
 MOVING_MPS = 3.0
-REJOIN_M = 10.0  # training.viewpoint.ViewpointShift's default
+REJOIN_M = ViewpointShift().rejoin_m  # as training re-views samples
 
 INPUTS = {"image": _shuffled("image"), "bev": _shuffled("bev"), "target point": _shuffled("target_point"),
           "steer+throttle history": _shuffled("history", slice(1, 3))}
