@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 import sumolib
 
+from metdrive_sumo.control import ControllerConfig
 from metdrive_sumo.world.towns import (NETWORKS_DIR, TOWNS, NetError, build_town, netconvert_binary, resolve_net,
                                        sumo_home, town_info)
 
@@ -106,6 +107,25 @@ def test_one_km_routes_without_repeating_an_edge(nets: dict[str, sumolib.net.Net
             start = rng.choice(options)
             route.append(start)
             length_m += start.getLength()
+
+
+def longest_stop_s(phases: list, link: int) -> float:
+    """The longest cyclic run of yellow and red of one link: what a car stopping at yellow waits."""
+    longest_s = run_s = 0.0
+    for phase in phases * 2:
+        run_s = run_s + phase.duration if phase.state[link] in "yr" else 0.0
+        longest_s = max(longest_s, run_s)
+    return min(longest_s, sum(phase.duration for phase in phases))
+
+
+@pytest.mark.parametrize("name", ["town01", "town02", "town05", "town10"])  # T and cross junctions only
+def test_lights_turn_green_before_the_creep_rule_drives_on(name: str) -> None:
+    net = sumolib.net.readNet(str(build_town(name)), withPrograms=True)
+    for light in net.getTrafficLights():
+        for program in light.getPrograms().values():
+            phases = program.getPhases()
+            longest_s = max(longest_stop_s(phases, link) for link in range(len(phases[0].state)))
+            assert longest_s < ControllerConfig.stuck_time_s, f"{light.getID()} holds a car {longest_s:.0f} s"
 
 
 def test_town_info_reports_the_character() -> None:
@@ -205,4 +225,4 @@ def test_sixty_seconds_of_dense_traffic_without_teleports(nets: dict[str, sumoli
     last = ET.parse(tmp_path / "summary.xml").getroot().findall("step")[-1]
     assert stats.find("teleports").get("total") == "0"
     assert int(stats.find("vehicles").get("inserted")) >= 0.9 * vehicles
-    assert float(last.get("meanSpeed")) > 2.5  # moving, not gridlocked (town10's 8 m junction corners: ~3 m/s)
+    assert float(last.get("meanSpeed")) > 1.5  # moving, not gridlocked (town10, its 8 m corners and 10 s greens: 2 m/s)

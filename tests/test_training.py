@@ -151,7 +151,7 @@ def test_occupancy_labels_mark_the_recorded_actors(recorded, data) -> None:
         cells = np.floor(np.column_stack([bev.forward_m - centres[:, 0], bev.half_width_m - centres[:, 1]])
                          * bev.pixels_per_m / 4).astype(int)  # 1 m cells on the lite BEV
         inside = (cells >= 0).all(axis=1) & (cells < 32).all(axis=1)
-        near = (cells >= -4).all(axis=1) & (cells < 36).all(axis=1)  # may reach into the grid
+        near = (cells >= -7).all(axis=1) & (cells < 39).all(axis=1)  # may reach into the grid (a 12 m bus: 6 m)
         grid = episode.occupancy(frame)
         assert grid[cells[inside, 0], cells[inside, 1]].all()  # every actor's centre cell is occupied ...
         length_m, width_m = episode.actor_boxes[frame][near, 3], episode.actor_boxes[frame][near, 4]

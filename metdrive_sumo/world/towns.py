@@ -21,7 +21,9 @@ TOWNS: tuple[str, ...] = ("town01", "town02", "town03", "town04", "town05", "tow
 NETWORKS_DIR = Path(__file__).resolve().parents[2] / "networks"
 
 # netconvert options of every build (inputs and output are added per run). The towns' sidewalks are
-# explicit in roads.typ.xml; lights give one approach green at a time, as CARLA's do.
+# explicit in roads.typ.xml; lights give one approach green at a time with CARLA's timing (10 s green,
+# 3 s yellow, 2 s all red): a light stays red at most 47 s at a cross junction, under the 55 s after
+# which TransFuser's creep rule drives on (control.pid). With 20 s greens it stayed red 69 s.
 TOWN_OPTIONS: tuple[str, ...] = (
     "--no-turnarounds", "true",
     "--junctions.corner-detail", "5",
@@ -29,7 +31,8 @@ TOWN_OPTIONS: tuple[str, ...] = (
     "--crossings.guess", "true",
     "--tls.default-type", "static",
     "--tls.layout", "incoming",
-    "--tls.green.time", "20",
+    "--tls.green.time", "10",
+    "--tls.allred.time", "2",
     "--no-warnings", "true",
 )
 OPENDRIVE_OPTIONS: tuple[str, ...] = (
