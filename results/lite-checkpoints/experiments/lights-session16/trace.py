@@ -1,12 +1,14 @@
 """Made the traces in this folder: a learned agent on one eval route, every 0.2 s while its route index is in [LO, HI].
 
     python trace.py NET ROUTE LO HI [CHECKPOINT]      # e.g. town05 2 100 200 (the shipped checkpoint)
+    ROUTE_SEED=2000 python trace.py ...               # the routes of `eval --seed 2000` (default 1000)
 
 Columns: time, route index, speed (m/s), the SUMO letter of the ego's next light and the distance to
 its stop line (m), the light head's output (nan without one), throttle, brake, steer, wp1 and wp3
 (ego frame, m), the controller's desired speed (m/s), whether it creeps, the SUMO lane. The last
 line is the route's infractions.
 """
+import os
 import sys
 
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
@@ -14,7 +16,8 @@ from metdrive_sumo.evaluation.runner import run_route
 from metdrive_sumo.evaluation.suite import random_route_jobs
 
 net, index, lo, hi = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
-jobs = {job.index: job for job in random_route_jobs([net], index + 1, 1000.0, "dense", 1000)}  # as `eval --seed 1000`
+route_seed = int(os.environ.get("ROUTE_SEED", "1000"))
+jobs = {job.index: job for job in random_route_jobs([net], index + 1, 1000.0, "dense", route_seed)}  # as `eval --seed S`
 agent = make_agent(AgentSpec("metdrive", sys.argv[5]) if len(sys.argv) > 5 else AgentSpec("metdrive"))
 
 
