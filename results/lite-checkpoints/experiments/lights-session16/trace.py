@@ -2,6 +2,8 @@
 
     python trace.py NET ROUTE LO HI [CHECKPOINT]      # e.g. town05 2 100 200 (the shipped checkpoint)
     ROUTE_SEED=2000 python trace.py ...               # the routes of `eval --seed 2000` (default 1000)
+    LIDAR_BRAKE=1 python trace.py ...                 # the agent of `eval --lidar-brake`
+    AIM_INDEX=1.0 python trace.py ...                 # the agent of `eval --aim-index 1.0`
 
 Columns: time, route index, speed (m/s), the SUMO letter of the ego's next light and the distance to
 its stop line (m), the light head's output (nan without one), throttle, brake, steer, wp1 and wp3
@@ -12,13 +14,17 @@ import os
 import sys
 
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
+from metdrive_sumo.control.pid import ControllerConfig
 from metdrive_sumo.evaluation.runner import run_route
 from metdrive_sumo.evaluation.suite import random_route_jobs
 
 net, index, lo, hi = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
 route_seed = int(os.environ.get("ROUTE_SEED", "1000"))
 jobs = {job.index: job for job in random_route_jobs([net], index + 1, 1000.0, "dense", route_seed)}  # as `eval --seed S`
-agent = make_agent(AgentSpec("metdrive", sys.argv[5]) if len(sys.argv) > 5 else AgentSpec("metdrive"))
+lidar_brake = bool(os.environ.get("LIDAR_BRAKE"))
+aim_index = float(os.environ.get("AIM_INDEX", ControllerConfig.aim_index))
+agent = make_agent(AgentSpec("metdrive", sys.argv[5] if len(sys.argv) > 5 else None, lidar_brake=lidar_brake,
+                             aim_index=aim_index))
 
 
 class Trace:
