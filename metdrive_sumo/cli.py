@@ -137,6 +137,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="the shifted poses lie up to this far left or right (default 1)")
     train.add_argument("--viewpoint-yaw-deg", type=float, metavar="DEG",
                        help="and are turned by up to this much (default 5)")
+    train.add_argument("--steer-gain", type=_positive_float, default=1.0, metavar="G",
+                       help="TransFuser's controller multiplies its steer by G, in training's history and in the "
+                            "closed loop (2: the wheel angles of CARLA's 70° car its gains were tuned on; default 1)")
     train.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                        help="the history's steer/throttle: TransFuser's controller on the recorded path, as in the "
                             "closed loop (default), or the recorded ones")
@@ -161,6 +164,7 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--history-dropout", type=float, default=0.0, metavar="P", help="as `train --history-dropout`")
     pipeline.add_argument("--viewpoint-shift", type=float, default=0.5, metavar="P",
                           help="as `train --viewpoint-shift` (default 0.5: the shipped recipe)")
+    pipeline.add_argument("--steer-gain", type=_positive_float, default=1.0, metavar="G", help="as `train --steer-gain`")
     pipeline.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                           help="as `train --history-controls`")
     pipeline.add_argument("--target-rule", choices=TARGET_RULES, default="junctions-7.5m", help="as `train --target-rule`")
@@ -347,7 +351,8 @@ def _train(args: argparse.Namespace) -> None:
                              **{key: value for key, value in viewpoint_ranges.items() if value is not None},
                              model_overrides={key: weight for key, weight in aux_weights.items() if weight})
     result = train_folder(args.data, args.out, settings, history_controls=args.history_controls,
-                          target_rule=args.target_rule, resume=args.resume, threads=args.threads)
+                          target_rule=args.target_rule, steer_gain=args.steer_gain, resume=args.resume,
+                          threads=args.threads)
     last = result.history[-1] if result.history else {}
     console.print(f"best checkpoint: {result.best_path}  (last epoch: "
                   + ", ".join(f"{k} {v:.4g}" for k, v in last.items() if isinstance(v, float)) + ")")
@@ -375,7 +380,8 @@ def _pipeline(args: argparse.Namespace) -> None:
                                   batch_size=32, lr=lr, val_fraction=0.1, seed=args.seed, threads=args.threads,
                                   resume=False, init=init, eventful_weight=args.eventful_weight,
                                   history_dropout=args.history_dropout, history_controls=args.history_controls,
-                                  target_rule=args.target_rule, viewpoint_shift=args.viewpoint_shift, viewpoint_lateral_m=None, viewpoint_yaw_deg=None,
+                                  target_rule=args.target_rule, steer_gain=args.steer_gain,
+                                  viewpoint_shift=args.viewpoint_shift, viewpoint_lateral_m=None, viewpoint_yaw_deg=None,
                                   occupancy_weight=args.occupancy_weight, light_weight=args.light_weight))
         return out / "best.pt"
 

@@ -112,6 +112,11 @@ def test_bad_checkpoints_give_one_clear_error(tmp_path: Path) -> None:
         make_agent(AgentSpec("autopilot"))
 
 
+def test_the_agent_steers_with_the_gain_its_checkpoint_was_trained_with(tmp_path: Path) -> None:
+    agent = make_agent(AgentSpec("metdrive", write_checkpoint(tmp_path / "g2.pt", spec=InputSpec(steer_gain=2.0))))
+    assert agent.controller_config.steer_gain == 2.0
+
+
 def _bad_spec_checkpoint(tmp_path: Path) -> Path:
     torch.manual_seed(0)
     model = build_model("lite")

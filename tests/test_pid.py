@@ -39,6 +39,14 @@ def test_straight_waypoints_give_no_steer_and_throttle_when_slow() -> None:
     assert 0.0 < result.control.throttle <= 0.75 and result.control.brake == 0.0
 
 
+def test_the_steer_gain_multiplies_the_turn_pids_steer_up_to_full_lock() -> None:
+    steer = {gain: waypoints_to_control(arc(5.0, 0.3), 5.0, ControllerState(ControllerConfig(steer_gain=gain))).control.steer
+             for gain in (1.0, 2.0, 50.0)}
+    assert 0.0 < steer[1.0] < 0.5 and steer[2.0] == pytest.approx(2.0 * steer[1.0]) and steer[50.0] == 1.0
+    with pytest.raises(ValueError, match="steer_gain"):
+        ControllerConfig(steer_gain=0.0)
+
+
 def test_left_curve_steers_left_and_right_curve_right() -> None:
     left = waypoints_to_control(arc(5.0, 0.5), 5.0, ControllerState()).control
     right = waypoints_to_control(arc(5.0, -0.5), 5.0, ControllerState()).control

@@ -123,6 +123,18 @@ def test_history_controls_can_be_the_controllers_on_the_recorded_path(recorded, 
         open_training_data(recorded[0], model_config("lite"), history_controls="expert")
 
 
+def test_the_steer_gain_makes_the_historys_steer_and_travels_in_the_input_spec(recorded) -> None:
+    runs = {gain: open_training_data(recorded[0], model_config("lite"), history_controls="controller",
+                                     steer_gain=gain) for gain in (1.0, 2.0)}
+    assert runs[2.0].inputs == InputSpec(history_controls="controller", steer_gain=2.0)
+    steer = {gain: run.samples.states[run.samples.frames + 1, COLUMNS["steer"]] for gain, run in runs.items()}
+    turning = np.abs(steer[1.0]) > 0.02
+    assert turning.sum() > 20
+    assert np.median(np.abs(steer[2.0][turning]) / np.abs(steer[1.0][turning])) > 1.5  # the steer the closed loop gives
+    older = {key: value for key, value in InputSpec().to_dict().items() if key != "steer_gain"}
+    assert InputSpec.from_checkpoint_extra({INPUT_SPEC_KEY: older}, "old.pt").steer_gain == 1.0
+
+
 def test_history_dropout_zeroes_the_controls_of_a_seeded_share_of_samples(data) -> None:
     batch = collate([data.samples[i] for i in range(0, len(data.samples), 4)])
     torch.manual_seed(0)

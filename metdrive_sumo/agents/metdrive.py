@@ -120,7 +120,8 @@ class MetDriveAgent:
         except ValueError as error:
             raise CheckpointError(f"checkpoint {self.checkpoint}: {error}") from error
         self.controller_config = ControllerConfig(step_dt_s=self.spec.policy_dt_s,
-                                                  waypoint_dt_s=self.config.waypoint_dt_s, aim_index=aim_index)
+                                                  waypoint_dt_s=self.config.waypoint_dt_s, aim_index=aim_index,
+                                                  steer_gain=self.spec.steer_gain)
         if threads is not None:
             torch.set_num_threads(threads)
         self.seed = seed

@@ -9,7 +9,11 @@ y left, metres, ``waypoint_dt_s`` apart):
 - aim = the point ``aim_index`` along the waypoints: TransFuser's (wp0 + wp1) / 2 by default
   (``aim_index=0.5``; 1.0 is wp1). Aiming at wp1 raised the held-out DS of both shipped agents but
   lowered METDrive's on training-town routes, within route-to-route noise (results/lite-checkpoints);
-- steer = turn PID(deg(atan2(aim_y, aim_x)) / 90) clipped to [−1, 1]; the angle error is 0 when
+- steer = ``steer_gain`` · turn PID(deg(atan2(aim_y, aim_x)) / 90) clipped to [−1, 1]. TransFuser's gains
+  were tuned on CARLA's lincoln.mkz2017, whose steer 1 turns the wheels 70°; our car's turns them 35°,
+  so ``steer_gain`` 2 gives TransFuser's wheel angles (1, the default, gives half of them: even on
+  perfect waypoints the car then leaves town02's turns up to 2.5 m wide; results/lite-checkpoints).
+  A checkpoint's input spec says which gain its history's steer was made with. The angle error is 0 when
   braking or standing (speed < 0.01 m/s) so the integral does not wind up. Our y is left and
   ``Control.steer`` positive is left, so the angle keeps its sign.
 - creep: after ``stuck_time_s`` (55 s, TransFuser's 1100 frames at 20 Hz) below 0.1 m/s, the
@@ -64,6 +68,7 @@ class ControllerConfig:
     turn_ki: float = 0.75
     turn_kd: float = 0.3
     aim_index: float = 0.5  # fractional waypoint index the turn PID aims at
+    steer_gain: float = 1.0  # our steer command per unit of the turn PID's output (2: TransFuser's wheel angles)
     speed_kp: float = 5.0
     speed_ki: float = 0.5
     speed_kd: float = 1.0
@@ -82,6 +87,8 @@ class ControllerConfig:
     def __post_init__(self) -> None:
         if self.step_dt_s <= 0 or self.waypoint_dt_s <= 0:
             raise ValueError("step_dt_s and waypoint_dt_s must be positive")
+        if not self.steer_gain > 0:
+            raise ValueError(f"steer_gain must be positive, got {self.steer_gain}")
         if self.aim_index < 0:
             raise ValueError(f"aim_index must be >= 0, got {self.aim_index}")
 
@@ -141,7 +148,7 @@ def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: Control
     angle = math.degrees(math.atan2(aim[1], aim[0])) / 90.0
     if brake or speed_mps < c.standing_speed_mps:
         angle = 0.0
-    steer = min(max(state.turn.step(angle), -1.0), 1.0)
+    steer = min(max(c.steer_gain * state.turn.step(angle), -1.0), 1.0)
 
     if creeping:
         state.creep_left_s -= c.step_dt_s

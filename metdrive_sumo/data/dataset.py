@@ -248,8 +248,8 @@ class EpisodeDataset(torch.utils.data.Dataset):
     ``control_smoothing_rows`` > 1 averages the history's controls (features.smooth_controls).
     ``history_controls``: "recorded" keeps the controls the recording applied; "controller" replaces them
     by TransFuser's controller following the recorded path (features.controller_controls), which is
-    what a learned agent's history holds in the closed loop. ``target_rule`` places the target points
-    (world.route.with_target_rule).
+    what a learned agent's history holds in the closed loop, with the controller's ``steer_gain``
+    (control.pid.ControllerConfig). ``target_rule`` places the target points (world.route.with_target_rule).
 
     Attributes: ``manifest`` (the cache's manifest.json), ``content_hash``, ``frames`` ((S,) global
     frame of each sample), ``starts`` ((E + 1,) first frame of each episode, then N), ``states``
@@ -258,7 +258,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
 
     def __init__(self, folder: str | Path, history_len: int = 8, history_dt_s: float = 0.5,
                  num_waypoints: int = 4, waypoint_dt_s: float = 0.5, control_smoothing_rows: int = 1,
-                 history_controls: str = "recorded", target_rule: str = "junctions") -> None:
+                 history_controls: str = "recorded", target_rule: str = "junctions", steer_gain: float = 1.0) -> None:
         self.folder = Path(folder)
         self.manifest = build_cache(self.folder, target_rule=target_rule)
         self.cache = self.folder / CACHE_DIR
@@ -273,7 +273,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
         states = np.load(self.cache / "states.npy")
         episodes = [states[a:b] for a, b in zip(self.starts[:-1], self.starts[1:])]
         if history_controls == "controller":
-            controller = ControllerConfig(step_dt_s=1.0 / rate, waypoint_dt_s=waypoint_dt_s)
+            controller = ControllerConfig(step_dt_s=1.0 / rate, waypoint_dt_s=waypoint_dt_s, steer_gain=steer_gain)
             episodes = [controller_controls(rows, num_waypoints, controller) for rows in episodes]
         self.states = np.concatenate([smooth_controls(rows, control_smoothing_rows) for rows in episodes])
         self.frames = self._sample_frames(np.load(self.cache / "perturbed.npy"))

@@ -80,23 +80,24 @@ def collate(samples: list[dict]) -> dict[str, torch.Tensor]:
 
 def open_training_data(folder: str | Path, config: ModelConfig, history_dt_s: float = 0.5,
                        control_smoothing_rows: int = 1, history_controls: str = "recorded",
-                       target_rule: str = "junctions") -> TrainingData:
+                       target_rule: str = "junctions", steer_gain: float = 1.0) -> TrainingData:
     """A folder of recorded episodes (data.dataset.EpisodeDataset) as training data for ``config``'s model.
 
     The history is ``config.history_len`` steps ``history_dt_s`` apart; the labels are the model's
     ``num_waypoints`` waypoints ``waypoint_dt_s`` apart. Each sample's episode is its recording file.
-    ``control_smoothing_rows``, ``history_controls`` and ``target_rule`` are as for data.dataset.EpisodeDataset.
+    ``control_smoothing_rows``, ``history_controls``, ``target_rule`` and ``steer_gain`` are as for
+    data.dataset.EpisodeDataset.
     """
     from metdrive_sumo.data.dataset import EpisodeDataset
 
     dataset = EpisodeDataset(folder, config.history_len, history_dt_s, config.num_waypoints, config.waypoint_dt_s,
-                             control_smoothing_rows, history_controls, target_rule)
+                             control_smoothing_rows, history_controls, target_rule, steer_gain)
     manifest = dataset.manifest
     rig = RigConfig(CameraConfig(**manifest["rig"]["camera"]), LidarConfig(**manifest["rig"]["lidar"]),
                     BevConfig(**manifest["rig"]["bev"]))
     spec = InputSpec(sensor_preset=sensor_preset_of(rig), history_stride=dataset.history_stride,
                      policy_dt_s=1.0 / manifest["policy_hz"], control_smoothing_rows=control_smoothing_rows,
-                     history_controls=history_controls, target_rule=target_rule)
+                     history_controls=history_controls, target_rule=target_rule, steer_gain=steer_gain)
     episode_of_sample = np.searchsorted(dataset.starts, dataset.frames, side="right") - 1
     names = [episode["file"] for episode in manifest["episodes"]]
     eventful = eventful_frames(dataset.states, dataset.frames, dataset.num_waypoints * dataset.waypoint_stride)

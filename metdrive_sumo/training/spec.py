@@ -27,6 +27,8 @@ class InputSpec:
     ``history_controls`` says where training took the history's controls from (features.HISTORY_CONTROLS);
     in the closed loop they are always the controls the agent applied. ``target_rule`` placed the
     target points in training, and the agent places them alike (world.route.with_target_rule).
+    ``steer_gain`` is the controller's (control.pid.ControllerConfig): the history's steer was made
+    with it, so the agent drives with it.
     """
 
     sensor_preset: str = "lite"
@@ -36,6 +38,7 @@ class InputSpec:
     jpeg_quality: int = RECORDED_JPEG_QUALITY
     history_controls: str = "recorded"
     target_rule: str = "junctions"
+    steer_gain: float = 1.0
 
     def __post_init__(self) -> None:
         if self.target_rule not in TARGET_RULES:
@@ -45,6 +48,8 @@ class InputSpec:
                              f"{', '.join(HISTORY_CONTROLS)}")
         if self.sensor_preset not in SENSOR_PRESETS:
             raise ValueError(f"unknown sensor preset {self.sensor_preset!r}; choose one of {', '.join(SENSOR_PRESETS)}")
+        if not self.steer_gain > 0:
+            raise ValueError(f"steer_gain must be positive, got {self.steer_gain}")
         if self.history_stride < 1 or self.control_smoothing_rows < 1:
             raise ValueError("history_stride and control_smoothing_rows must be >= 1 policy step, "
                              f"got {self.history_stride} and {self.control_smoothing_rows}")

@@ -120,16 +120,18 @@ def train(data: TrainingData, out_dir: str | Path, settings: TrainSettings = Tra
 
 def train_folder(data_dir: str | Path, out_dir: str | Path, settings: TrainSettings = TrainSettings(),
                  history_dt_s: float = 0.5, control_smoothing_rows: int = 1, history_controls: str = "recorded",
-                 target_rule: str = "junctions", **options: Any) -> TrainResult:
+                 target_rule: str = "junctions", steer_gain: float = 1.0, **options: Any) -> TrainResult:
     """``metdrive-sumo train``: the recorded episodes in ``data_dir`` -> checkpoints in ``out_dir``.
 
     The history is sampled every ``history_dt_s`` with controls averaged over
     ``control_smoothing_rows`` policy steps, taken from ``history_controls``; the targets are placed
-    by ``target_rule`` (all saved in the checkpoint's input spec; see data.dataset.EpisodeDataset);
+    by ``target_rule``, and the controller's ``steer_gain`` makes the history's steer (all saved in the
+    checkpoint's input spec; see data.dataset.EpisodeDataset);
     ``options`` go to :func:`train` (resume, threads, workers, stop_after, quiet).
     """
     config = model_config(settings.preset, settings.variant, **settings.model_overrides)
-    data = open_training_data(data_dir, config, history_dt_s, control_smoothing_rows, history_controls, target_rule)
+    data = open_training_data(data_dir, config, history_dt_s, control_smoothing_rows, history_controls, target_rule,
+                              steer_gain)
     return train(data, out_dir, settings, **options)
 
 
