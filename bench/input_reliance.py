@@ -12,6 +12,11 @@ the sensors (image and BEV) moved and with only the target point moved, beside t
 change (the recorded path pulled back over 10 m). A plan that re-centres answers about as its label
 does; one that answers to the target point alone cannot see its lane.
 
+Last, the steer-history response: on the same moving samples, the history's steer channel is scaled
+by 0.75, 1.5 and 2 (what a controller steer gain that much off the trained one feeds back), and the
+mean change of wp1's lateral coordinate per unit of the history's mean steer change is printed
+(its sign: + when the plan turns further the way it has been steering).
+
     python bench/input_reliance.py --checkpoint checkpoints/metdrive-lite.pt --data DIR
 """
 
@@ -63,7 +68,7 @@ def main() -> None:
     model.eval()
     spec = InputSpec.from_checkpoint_extra(extra, args.checkpoint)  # the inputs as the checkpoint was trained
     data = open_training_data(args.data, config, spec.history_stride * spec.policy_dt_s, spec.control_smoothing_rows,
-                              spec.history_controls, spec.target_rule)
+                              spec.history_controls, spec.target_rule, spec.steer_gain)
     held_out = set(extra["dataset"]["val_episodes"])
     rows = np.array([i for i, episode in enumerate(data.episodes) if episode in held_out])
     rng = np.random.default_rng(args.seed)
@@ -89,6 +94,26 @@ def main() -> None:
     batch = collate(moving)
     print(f"  lateral response, wp1 y per metre of shift ({len(batch['waypoints'])} moving samples): "
           + "  ".join(f"{key} {value:+.2f}" for key, value in lateral_response(model, batch, spec.rig_config(config)).items()))
+    print(f"  steer-history response, wp1 y (m) per unit of mean history steer change ({len(batch['waypoints'])} moving samples): "
+          + "  ".join(f"x{scale:g} {value:+.2f}" for scale, value in steer_history_response(model, batch).items()))
+
+
+def steer_history_response(model: torch.nn.Module, batch: Batch, scales: tuple[float, ...] = (0.75, 1.5, 2.0)
+                           ) -> dict[float, float]:
+    """Change of wp1's lateral coordinate, signed by the history's steer, per unit of that steer's scaling."""
+    steer = batch["history"][..., 1]
+    direction = torch.sign(steer.mean(dim=-1))
+    response = {}
+    with torch.no_grad():
+        base = model(batch)["waypoints"][:, 1, 1]
+        for scale in scales:
+            history = batch["history"].clone()
+            history[..., 1] = (steer * scale).clamp(-1.0, 1.0)
+            change = (model({**batch, "history": history})["waypoints"][:, 1, 1] - base) * direction
+            steer_change = (history[..., 1] - steer).mean(dim=-1).abs()
+            moved = steer_change > 1e-3
+            response[scale] = (change[moved].sum() / steer_change[moved].sum()).item() if moved.any() else float("nan")
+    return response
 
 
 def lateral_response(model: torch.nn.Module, batch: Batch, rig: RigConfig) -> dict[str, float]:

@@ -139,7 +139,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="and are turned by up to this much (default 5)")
     train.add_argument("--steer-gain", type=_positive_float, default=1.0, metavar="G",
                        help="TransFuser's controller multiplies its steer by G, in training's history and in the "
-                            "closed loop (2: the wheel angles of CARLA's 70° car its gains were tuned on; default 1)")
+                            "closed loop (default 1; 2 gives the wheel angles of CARLA's 70° car its gains were tuned on, but "
+                            "drove far worse in session 20: results/lite-checkpoints)")
     train.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                        help="the history's steer/throttle: TransFuser's controller on the recorded path, as in the "
                             "closed loop (default), or the recorded ones")
