@@ -49,6 +49,9 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--agent", default=DEFAULT_AGENT, choices=AGENTS,
                         help="who drives (default: METDrive with the shipped checkpoint)")
     parser.add_argument("--checkpoint", type=Path, help="weights of a learned agent (default: the shipped one)")
+    parser.add_argument("--ensemble", nargs="+", type=Path, default=[], metavar="PT",
+                        help="a learned agent averages its waypoints and head outputs with these checkpoints' "
+                             "(trained on the same inputs)")
     parser.add_argument("--no-safety", dest="safety", action="store_false",
                         help="a learned agent ignores what its auxiliary heads predict (no safety brake)")
     parser.add_argument("--aim-index", type=float, default=AgentSpec.aim_index, metavar="I",
@@ -59,7 +62,7 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
 
 
 def agent_spec(args: argparse.Namespace) -> AgentSpec:
-    return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index, args.lidar_brake)
+    return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index, args.lidar_brake, tuple(args.ensemble))
 
 
 def build_parser() -> argparse.ArgumentParser:

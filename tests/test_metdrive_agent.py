@@ -117,6 +117,26 @@ def test_the_agent_steers_with_the_gain_its_checkpoint_was_trained_with(tmp_path
     assert agent.controller_config.steer_gain == 2.0
 
 
+def test_an_ensemble_drives_on_its_members_mean_and_refuses_a_member_of_other_inputs(tmp_path: Path) -> None:
+    own = write_checkpoint(tmp_path / "own.pt")
+    torch.manual_seed(1)
+    other = build_model("lite", light_weight=1.0)  # another init, and a light head the first lacks
+    save_checkpoint(tmp_path / "other.pt", other, other.config, {INPUT_SPEC_KEY: InputSpec().to_dict()})
+    agent = make_agent(AgentSpec("metdrive", own, ensemble=(tmp_path / "other.pt",)))
+    controls = drive(agent, seconds=1.0)
+    assert controls and agent.non_finite_events == 0
+    with torch.no_grad():
+        outputs = [model(agent.last_inputs, with_aux=model.has_aux_heads) for model in agent.members]
+    mean = (outputs[0]["waypoints"] + outputs[1]["waypoints"]) / 2
+    assert torch.allclose(agent.last_outputs["waypoints"], mean, atol=1e-5)
+    assert not torch.allclose(outputs[0]["waypoints"], outputs[1]["waypoints"], atol=1e-3)
+    assert torch.allclose(agent.last_outputs["light"], torch.sigmoid(outputs[1]["light_logits"]), atol=1e-5)
+    with pytest.raises(CheckpointError, match="other inputs or waypoints"):
+        make_agent(AgentSpec("metdrive", own, ensemble=(write_checkpoint(tmp_path / "g2.pt", spec=InputSpec(steer_gain=2.0)),)))
+    with pytest.raises(ValueError, match="takes no checkpoint"):
+        make_agent(AgentSpec("expert", ensemble=(own,)))
+
+
 def _bad_spec_checkpoint(tmp_path: Path) -> Path:
     torch.manual_seed(0)
     model = build_model("lite")

@@ -11,7 +11,8 @@ Every policy step, from the snapshot alone:
    checkpoint's :class:`InputSpec`);
 4. the network (a frozen TorchScript trace of it, :mod:`metdrive_sumo.model.inference`, built on
    the first step) predicts ego-frame waypoints, and :func:`waypoints_to_control` follows them, with
-   TransFuser++'s LiDAR safety box guarding the creep rule;
+   TransFuser++'s LiDAR safety box guarding the creep rule. An ensemble (more checkpoints trained
+   on the same inputs, as TransFuser's leaderboard entries drove) averages its members' outputs;
 5. a checkpoint with auxiliary heads also predicts occupancy and a light hazard, and unless the
    agent was made with ``safety=False`` the rules of :mod:`.safety` brake for them.
 
@@ -38,6 +39,7 @@ from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, histor
                                          smooth_controls, target_point_ego)
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint
 from metdrive_sumo.model.inference import FrozenDriver
+from metdrive_sumo.model.metdrive import METDrive
 from metdrive_sumo.sensors.lidar import LidarConfig
 from metdrive_sumo.sensors.rig import SensorFrame, SensorRig
 from metdrive_sumo.training.spec import InputSpec
@@ -76,6 +78,12 @@ def ego_record(snapshot: Snapshot, target_xy_m: np.ndarray, command: int) -> Ego
                      ego.brake, float(target_xy_m[0]), float(target_xy_m[1]), int(command))
 
 
+def mean_outputs(outputs: list[dict[str, torch.Tensor]]) -> dict[str, torch.Tensor]:
+    """Ensemble members' outputs averaged key by key, each over the members that predict it."""
+    keys = dict.fromkeys(key for output in outputs for key in output)
+    return {key: torch.stack([output[key] for output in outputs if key in output]).mean(0) for key in keys}
+
+
 def model_inputs(frame: SensorFrame, records: list[EgoRecord], history_len: int, spec: InputSpec,
                  speed_mps: float) -> dict[str, torch.Tensor]:
     """A batch of one in the training sample layout, for the last of ``records`` (oldest first)."""
@@ -104,17 +112,19 @@ class MetDriveAgent:
     ``last_waypoints`` is the (K, 2) float32 prediction in the ego frame of that step's snapshot
     (x forward, y left, metres, ``waypoint_dt_s`` apart; NaN if the network produced NaN),
     ``last_inputs`` the batch of one the network read, ``last_outputs`` what the network returned
-    (:class:`FrozenDriver`) and ``last_result`` the controller's :class:`ControlResult` (desired
-    speed, creeping, safety stop, ...).
+    (:class:`FrozenDriver`; with ``ensemble`` checkpoints, the members' mean) and ``last_result`` the
+    controller's :class:`ControlResult` (desired speed, creeping, safety stop, ...).
     """
 
     def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0,
                  safety: bool = True, safety_config: SafetyConfig = SafetyConfig(),
-                 aim_index: float = ControllerConfig.aim_index, lidar_brake: bool = False) -> None:
+                 aim_index: float = ControllerConfig.aim_index, lidar_brake: bool = False,
+                 ensemble: tuple[str | Path, ...] = ()) -> None:
         self.name = name
         self.checkpoint = Path(checkpoint)
         self.model, self.config, extra = load_checkpoint(self.checkpoint)
         self.spec = InputSpec.from_checkpoint_extra(extra, str(self.checkpoint))
+        self.members = [self.model, *(self._ensemble_member(Path(path)) for path in ensemble)]
         try:
             self.rig_config = self.spec.rig_config(self.config)
         except ValueError as error:
@@ -126,13 +136,23 @@ class MetDriveAgent:
             torch.set_num_threads(threads)
         self.seed = seed
         self.safety, self.safety_config, self.lidar_brake = safety, safety_config, lidar_brake
-        self._driver: FrozenDriver | None = None  # traced on the first step's inputs
+        self._drivers: list[FrozenDriver] = []  # one per member, traced on the first step's inputs
         self._net: sumolib.net.Net | None = None
         self.non_finite_events = 0
         self.last_waypoints: np.ndarray | None = None
         self.last_inputs: dict[str, torch.Tensor] | None = None
         self.last_outputs: dict[str, torch.Tensor] | None = None
         self.last_result: ControlResult | None = None
+
+    def _ensemble_member(self, path: Path) -> METDrive:
+        """The network of another checkpoint of the same inputs and waypoints; CheckpointError if not."""
+        model, config, extra = load_checkpoint(path)
+        alike = ("history_len", "num_waypoints", "waypoint_dt_s", "image_hw", "bev_channels", "bev_hw")
+        if (InputSpec.from_checkpoint_extra(extra, str(path)) != self.spec
+                or any(getattr(config, key) != getattr(self.config, key) for key in alike)):
+            raise CheckpointError(f"ensemble member {path} was trained on other inputs or waypoints than "
+                                  f"{self.checkpoint}")
+        return model
 
     def reset(self, net: sumolib.net.Net, route: Route) -> None:
         if net is not self._net:
@@ -150,9 +170,9 @@ class MetDriveAgent:
         self._history.append(ego_record(snapshot, target_xy_m, command))
         frame = self._rig.observe(snapshot, self._rng, target_world_xy_m=target_xy_m)
         inputs = model_inputs(frame, list(self._history), self.config.history_len, self.spec, snapshot.ego.speed_mps)
-        if self._driver is None:
-            self._driver = FrozenDriver(self.model, inputs)
-        outputs = self._driver(inputs)
+        if not self._drivers:
+            self._drivers = [FrozenDriver(member, inputs) for member in self.members]
+        outputs = mean_outputs([driver(inputs) for driver in self._drivers])
         waypoints = outputs["waypoints"][0].numpy()
         occupied = way_ahead_occupied(frame.lidar_xyzi, self.rig_config.lidar, snapshot.ego)
         light_stop, obstacle, clear = self._safety_rules(outputs, waypoints, snapshot.ego, frame.lidar_xyzi)

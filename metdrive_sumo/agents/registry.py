@@ -30,6 +30,7 @@ class AgentSpec:
     safety: bool = True  # a learned agent brakes for what its auxiliary heads predict (agents.safety)
     aim_index: float = ControllerConfig.aim_index  # where a learned agent's steering aims (control.pid)
     lidar_brake: bool = False  # a learned agent brakes for LiDAR returns along its waypoints (agents.safety)
+    ensemble: tuple[Path, ...] = ()  # more checkpoints whose outputs a learned agent averages with its own
 
 
 def make_agent(spec: AgentSpec) -> Agent:
@@ -38,7 +39,7 @@ def make_agent(spec: AgentSpec) -> Agent:
     A missing or corrupt checkpoint raises CheckpointError with one clear line.
     """
     if spec.name == "expert":
-        if spec.checkpoint is not None:
+        if spec.checkpoint is not None or spec.ensemble:
             raise ValueError("the expert agent takes no checkpoint")
         from metdrive_sumo.agents.expert import ExpertAgent
 
@@ -48,5 +49,5 @@ def make_agent(spec: AgentSpec) -> Agent:
 
         checkpoint = spec.checkpoint if spec.checkpoint is not None else default_checkpoint(spec.name)
         return MetDriveAgent(checkpoint, name=spec.name, safety=spec.safety, aim_index=spec.aim_index,
-                             lidar_brake=spec.lidar_brake)
+                             lidar_brake=spec.lidar_brake, ensemble=spec.ensemble)
     raise ValueError(f"unknown agent {spec.name!r} (known: {', '.join(AGENTS)})")
