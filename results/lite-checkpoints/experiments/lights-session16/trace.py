@@ -15,6 +15,7 @@ route's infractions.
 """
 import os
 import sys
+from pathlib import Path
 
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.control.pid import ControllerConfig
@@ -26,7 +27,7 @@ route_seed = int(os.environ.get("ROUTE_SEED", "1000"))
 jobs = {job.index: job for job in random_route_jobs([net], index + 1, 1000.0, "dense", route_seed)}  # as `eval --seed S`
 lidar_brake = bool(os.environ.get("LIDAR_BRAKE"))
 aim_index = float(os.environ.get("AIM_INDEX", ControllerConfig.aim_index))
-ensemble = tuple(path for path in os.environ.get("ENSEMBLE", "").split(",") if path)
+ensemble = tuple(Path(path) for path in os.environ.get("ENSEMBLE", "").split(",") if path)
 agent = make_agent(AgentSpec("metdrive", sys.argv[5] if len(sys.argv) > 5 else None, lidar_brake=lidar_brake,
                              aim_index=aim_index, ensemble=ensemble))
 
@@ -40,9 +41,11 @@ class Trace:
             return
         light, result, outputs, wp = s.ego_light, agent.last_result, agent.last_outputs, agent.last_waypoints
         head = float(outputs["light"][0]) if outputs is not None and "light" in outputs else float("nan")
-        print(f"t={s.time_s:6.1f} i={s.route_index:4d} xy={s.ego.x_m:6.1f},{s.ego.y_m:6.1f} h={s.ego.heading_rad:+.2f} v={s.ego.speed_mps:5.2f} light={light.state if light else '-'}"
+        print(f"t={s.time_s:6.1f} i={s.route_index:4d} xy={s.ego.x_m:6.1f},{s.ego.y_m:6.1f} h={s.ego.heading_rad:+.2f}"
+              f" v={s.ego.speed_mps:5.2f} light={light.state if light else '-'}"
               f" d={light.distance_m if light else float('nan'):6.1f} head={head:.2f} thr={c.throttle:.2f}"
-              f" br={c.brake:.2f} st={c.steer:+.2f} wp1={wp[1][0]:.2f},{wp[1][1]:+.2f} wp3={wp[-1][0]:.2f},{wp[-1][1]:+.2f}"
+              f" br={c.brake:.2f} st={c.steer:+.2f} wp1={wp[1][0]:.2f},{wp[1][1]:+.2f}"
+              f" wp3={wp[-1][0]:.2f},{wp[-1][1]:+.2f}"
               f" des={result.desired_speed_mps:.2f} creep={result.creeping} lane={s.ego_lane_id}"
               + (" INF:" + ";".join(i.key for i in infractions) if infractions else ""))
 
