@@ -130,6 +130,9 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--light-weight", type=float, default=0.0, metavar="W",
                        help="train an auxiliary head telling a light to stop for ahead, with this loss weight "
                             "(default 0: no head)")
+    train.add_argument("--path-points", type=int, default=0, metavar="N",
+                       help="train a path head predicting N points 1 m apart along the way ahead, and steer along "
+                            "them (TransFuser++'s path checkpoints; default 0: no head, steer by the waypoints)")
     train.add_argument("--history-dropout", type=float, default=0.0, metavar="P",
                        help="zero the history's steer and throttle in this share of the training samples "
                             "(against copying past controls; default 0)")
@@ -165,6 +168,7 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--eventful-weight", type=float, default=0.0, metavar="W", help="as `train --eventful-weight`")
     pipeline.add_argument("--occupancy-weight", type=float, default=0.0, metavar="W", help="as `train --occupancy-weight`")
     pipeline.add_argument("--light-weight", type=float, default=0.0, metavar="W", help="as `train --light-weight`")
+    pipeline.add_argument("--path-points", type=int, default=0, metavar="N", help="as `train --path-points`")
     pipeline.add_argument("--history-dropout", type=float, default=0.0, metavar="P", help="as `train --history-dropout`")
     pipeline.add_argument("--viewpoint-shift", type=float, default=0.5, metavar="P",
                           help="as `train --viewpoint-shift` (default 0.5: the shipped recipe)")
@@ -353,7 +357,8 @@ def _train(args: argparse.Namespace) -> None:
                              init_from=str(args.init) if args.init else "", eventful_weight=args.eventful_weight,
                              history_dropout=args.history_dropout, viewpoint_shift=args.viewpoint_shift,
                              **{key: value for key, value in viewpoint_ranges.items() if value is not None},
-                             model_overrides={key: weight for key, weight in aux_weights.items() if weight})
+                             model_overrides={key: weight for key, weight in aux_weights.items() if weight}
+                             | ({"num_path_points": args.path_points} if args.path_points else {}))
     result = train_folder(args.data, args.out, settings, history_controls=args.history_controls,
                           target_rule=args.target_rule, steer_gain=args.steer_gain, resume=args.resume,
                           threads=args.threads)
@@ -386,7 +391,8 @@ def _pipeline(args: argparse.Namespace) -> None:
                                   history_dropout=args.history_dropout, history_controls=args.history_controls,
                                   target_rule=args.target_rule, steer_gain=args.steer_gain,
                                   viewpoint_shift=args.viewpoint_shift, viewpoint_lateral_m=None, viewpoint_yaw_deg=None,
-                                  occupancy_weight=args.occupancy_weight, light_weight=args.light_weight))
+                                  occupancy_weight=args.occupancy_weight, light_weight=args.light_weight,
+                                  path_points=args.path_points))
         return out / "best.pt"
 
     collect_into_episodes(args.seed, None)

@@ -42,7 +42,7 @@ def test_every_variant_builds_runs_and_has_its_losses(variant: str) -> None:
     output = model.eval()(batch)
     assert set(output) == {"waypoints"} and output["waypoints"].shape == (2, 4, 2)
     losses = model.train().loss(batch)
-    assert set(losses) == {"loss", "l1", "tg", "occupancy", "light"} and all(torch.isfinite(v) for v in losses.values())
+    assert set(losses) == {"loss", "l1", "tg", "occupancy", "light", "path"} and all(torch.isfinite(v) for v in losses.values())
     assert losses["occupancy"] == losses["light"] == 0  # no auxiliary heads unless asked
     assert model.perception.occupancy_head is None and model.perception.light_head is None
     assert (losses["tg"] > 0) == model.config.uses_tg_loss

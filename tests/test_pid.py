@@ -9,6 +9,10 @@ import pytest
 import torch
 
 from metdrive_sumo.control import ControllerConfig, ControllerState, PIDController, waypoints_to_control
+from metdrive_sumo.control.pid import pure_pursuit_steer
+from metdrive_sumo.data.features import to_ego_frame
+from metdrive_sumo.types import EgoState
+from metdrive_sumo.world.ego import BicycleModel
 
 
 def straight(speed_mps: float, k: int = 4, dt_s: float = 0.5) -> np.ndarray:
@@ -148,3 +152,49 @@ def test_a_clear_way_ends_a_standstill_after_seconds_and_yields_to_a_new_stop() 
     assert stopped.creep_blocked and stopped.control.brake == 1.0  # an obstacle appears: brake at once
     state = ControllerState(ControllerConfig(step_dt_s=0.5, clear_stuck_time_s=2.0))
     assert not any(waypoints_to_control(np.zeros((4, 2)), 0.0, state).creeping for _ in range(20))  # not clear: wait
+
+
+def corner_track(radius_m: float) -> np.ndarray:
+    """(N, 2) points 5 cm apart: 15 m straight on along +x, a right quarter turn of ``radius_m``, 20 m on."""
+    into = np.stack([np.arange(-15.0, 0.0, 0.05), np.zeros(300)], axis=1)
+    angles = np.arange(0.0, math.pi / 2, 0.05 / radius_m)
+    turn = np.stack([radius_m * np.sin(angles), radius_m * (np.cos(angles) - 1)], axis=1)
+    out = np.stack([np.full(400, radius_m), -radius_m - np.arange(0.0, 20.0, 0.05)], axis=1)
+    return np.concatenate([into, turn, out])
+
+
+def drive_corner(radius_m: float, speed_mps: float, along_path: bool) -> float:
+    """Largest distance (m) of the car's centre from :func:`corner_track` while it follows the track's perfect
+    waypoints at ``speed_mps`` (``along_path``: steering along its perfect path points 1 m apart)."""
+    track = corner_track(radius_m)
+    car = BicycleModel(EgoState(-15.0, 0.0, 0.0, speed_mps))
+    state, worst_m = ControllerState(), 0.0
+    while car.state.y_m > -radius_m - 10.0:
+        ego = car.state
+        distances_m = np.linalg.norm(track - (ego.x_m, ego.y_m), axis=1)
+        worst_m = max(worst_m, float(distances_m.min()))
+        nearest = int(np.argmin(distances_m))
+        ahead = lambda arc_m: track[np.minimum(nearest + np.round(arc_m / 0.05).astype(int), len(track) - 1)]  # noqa: E731
+        waypoints = to_ego_frame(ahead(speed_mps * 0.5 * np.arange(1, 5)), ego.x_m, ego.y_m, ego.heading_rad)
+        path = to_ego_frame(ahead(np.arange(1.0, 11.0)), ego.x_m, ego.y_m, ego.heading_rad) if along_path else None
+        car.step(waypoints_to_control(waypoints, ego.speed_mps, state, path_ego=path).control, state.config.step_dt_s)
+    return worst_m
+
+
+def test_steering_along_the_path_holds_a_tight_turn_as_the_waypoints_do() -> None:
+    for speed_mps in (4.0, 7.0):  # town02's corners, at the speeds the agent turns
+        assert drive_corner(10.0, speed_mps, along_path=True) < 0.5
+        assert drive_corner(10.0, speed_mps, along_path=False) < 0.5
+
+
+def test_pure_pursuit_steers_toward_the_path_point_at_the_lookahead() -> None:
+    config = ControllerConfig()
+    straight_path = np.stack([np.arange(1.0, 11.0), np.zeros(10)], axis=1)
+    assert pure_pursuit_steer(straight_path, 4.0, config) == pytest.approx(0.0)
+    left = straight_path + [0.0, 1.0]  # a parallel lane 1 m to the left
+    assert 0.0 < pure_pursuit_steer(left, 4.0, config) < pure_pursuit_steer(left, 2.0, config)
+    assert pure_pursuit_steer(left * [1.0, -1.0], 4.0, config) == pytest.approx(-pure_pursuit_steer(left, 4.0, config))
+    nan_path = straight_path.copy()
+    nan_path[3] = np.nan
+    result = waypoints_to_control(straight(5.0), 5.0, ControllerState(), path_ego=nan_path)
+    assert result.non_finite_waypoints and result.control.brake == 1.0

@@ -10,7 +10,8 @@ Every policy step, from the snapshot alone:
    builds the temporal input exactly as for training (stride and control smoothing from the
    checkpoint's :class:`InputSpec`);
 4. the network (a frozen TorchScript trace of it, :mod:`metdrive_sumo.model.inference`, built on
-   the first step) predicts ego-frame waypoints, and :func:`waypoints_to_control` follows them, with
+   the first step) predicts ego-frame waypoints, and :func:`waypoints_to_control` follows them (steering
+   along the predicted path instead when the checkpoint has a path head), with
    TransFuser++'s LiDAR safety box guarding the creep rule. An ensemble (more checkpoints trained
    on the same inputs, as TransFuser's leaderboard entries drove) averages its members' outputs;
 5. a checkpoint with auxiliary heads also predicts occupancy and a light hazard, and unless the
@@ -147,7 +148,8 @@ class MetDriveAgent:
     def _ensemble_member(self, path: Path) -> METDrive:
         """The network of another checkpoint of the same inputs and waypoints; CheckpointError if not."""
         model, config, extra = load_checkpoint(path)
-        alike = ("history_len", "num_waypoints", "waypoint_dt_s", "image_hw", "bev_channels", "bev_hw")
+        alike = ("history_len", "num_waypoints", "waypoint_dt_s", "num_path_points", "path_spacing_m", "image_hw",
+                 "bev_channels", "bev_hw")
         if (InputSpec.from_checkpoint_extra(extra, str(path)) != self.spec
                 or any(getattr(config, key) != getattr(self.config, key) for key in alike)):
             raise CheckpointError(f"ensemble member {path} was trained on other inputs or waypoints than "
@@ -174,11 +176,12 @@ class MetDriveAgent:
             self._drivers = [FrozenDriver(member, inputs) for member in self.members]
         outputs = mean_outputs([driver(inputs) for driver in self._drivers])
         waypoints = outputs["waypoints"][0].numpy()
+        path = outputs["path"][0].numpy() if "path" in outputs else None
         occupied = way_ahead_occupied(frame.lidar_xyzi, self.rig_config.lidar, snapshot.ego)
         light_stop, obstacle, clear = self._safety_rules(outputs, waypoints, snapshot.ego, frame.lidar_xyzi)
         result = waypoints_to_control(waypoints, snapshot.ego.speed_mps, self._controller,
                                       way_ahead_occupied=occupied or light_stop, must_stop=light_stop or obstacle,
-                                      way_clear=clear and not occupied)
+                                      way_clear=clear and not occupied, path_ego=path)
         if result.non_finite_waypoints:
             self.non_finite_events += 1
             if self.non_finite_events == 1:

@@ -16,7 +16,12 @@ y left, metres, ``waypoint_dt_s`` apart):
   drove far worse, whether the checkpoint was trained at 1 or at 2 (results/lite-checkpoints, session 20).
   A checkpoint's input spec says which gain its history's steer was made with. The angle error is 0 when
   braking or standing (speed < 0.01 m/s) so the integral does not wind up. Our y is left and
-  ``Control.steer`` positive is left, so the angle keeps its sign.
+  ``Control.steer`` positive is left, so the angle keeps its sign;
+- steer along a path instead, when one is given (``path_ego``: points a fixed distance apart along the
+  way ahead, a path head's output): pure pursuit from the rear axle, as the expert steers, to the path's
+  point ``path_lookahead_m`` + ``path_lookahead_per_mps`` · speed ahead of the ego along it. Time-spaced
+  waypoints bunch up when slow, so their aim angle, and with it the PID's steer, shrinks with speed
+  (town02's slow, tight right turns came out wide); the path's geometry does not.
 - creep: after ``stuck_time_s`` (55 s, TransFuser's 1100 frames at 20 Hz) below 0.1 m/s, the
   desired speed is forced to 4 m/s for ``creep_time_s`` (1.5 s), unless ``way_ahead_occupied``
   (TransFuser's LiDAR safety box): then it brakes and the stopped timer restarts (wait it out).
@@ -41,6 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from metdrive_sumo.types import Control
+from metdrive_sumo.world.ego import EgoParams
 
 
 class PIDController:
@@ -84,6 +90,12 @@ class ControllerConfig:
     clear_stuck_time_s: float = 2.0  # with way_clear
     creep_time_s: float = 1.5
     creep_speed_mps: float = 4.0
+    # steering along a path: the expert's pure pursuit (agents.expert), its aim measured from the ego's centre
+    path_lookahead_m: float = 2.9
+    path_lookahead_per_mps: float = 0.25
+    wheelbase_m: float = EgoParams.wheelbase_m
+    rear_axle_to_centre_m: float = EgoParams.rear_axle_to_centre_m
+    max_steer_rad: float = EgoParams.max_steer_rad
 
     def __post_init__(self) -> None:
         if self.step_dt_s <= 0 or self.waypoint_dt_s <= 0:
@@ -124,12 +136,14 @@ FULL_BRAKE = Control(steer=0.0, throttle=0.0, brake=1.0)
 
 def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: ControllerState,
                          way_ahead_occupied: bool = False, must_stop: bool = False,
-                         way_clear: bool = False) -> ControlResult:
-    """Follow (K >= 2, 2) ego-frame waypoints (array or tensor) at the measured ``speed_mps``."""
+                         way_clear: bool = False, path_ego: object | None = None) -> ControlResult:
+    """Follow (K >= 2, 2) ego-frame waypoints (array or tensor) at the measured ``speed_mps``, steering
+    along the (P >= 2, 2) ``path_ego`` points instead of the waypoints when given."""
     points = _as_points(waypoints_ego)
+    path = _as_points(path_ego) if path_ego is not None else None
     if not math.isfinite(speed_mps):
         raise ValueError(f"speed_mps must be finite, got {speed_mps}")
-    if not np.isfinite(points).all():
+    if not np.isfinite(points).all() or (path is not None and not np.isfinite(path).all()):
         return ControlResult(FULL_BRAKE, 0.0, non_finite_waypoints=True)
     c = state.config
     if state.creep_left_s <= 0.0 and state.stopped_s >= (c.clear_stuck_time_s if way_clear else c.stuck_time_s):
@@ -145,17 +159,32 @@ def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: Control
              or speed_mps / desired_mps > c.brake_ratio)
     delta_mps = min(max(desired_mps - speed_mps, 0.0), c.clip_delta_mps)
     throttle = min(max(state.speed.step(delta_mps), 0.0), c.max_throttle)
-    aim = _point_at(points, c.aim_index)
-    angle = math.degrees(math.atan2(aim[1], aim[0])) / 90.0
-    if brake or speed_mps < c.standing_speed_mps:
-        angle = 0.0
-    steer = min(max(c.steer_gain * state.turn.step(angle), -1.0), 1.0)
+    if path is not None:
+        steer = pure_pursuit_steer(path, c.path_lookahead_m + c.path_lookahead_per_mps * speed_mps, c)
+    else:
+        aim = _point_at(points, c.aim_index)
+        angle = math.degrees(math.atan2(aim[1], aim[0])) / 90.0
+        if brake or speed_mps < c.standing_speed_mps:
+            angle = 0.0
+        steer = min(max(c.steer_gain * state.turn.step(angle), -1.0), 1.0)
 
     if creeping:
         state.creep_left_s -= c.step_dt_s
     state.stopped_s = state.stopped_s + c.step_dt_s if speed_mps < c.stopped_speed_mps else 0.0
     control = Control(steer=steer, throttle=0.0 if brake else throttle, brake=1.0 if brake else 0.0)
     return ControlResult(control, desired_mps, creeping=creeping, creep_blocked=creep_blocked, safety_stop=safety_stop)
+
+
+def pure_pursuit_steer(path_ego: np.ndarray, lookahead_m: float, config: ControllerConfig) -> float:
+    """The steer in [-1, 1] that puts the rear axle on a circle through the path's point ``lookahead_m``
+    along it from the ego's centre (the path's last point if it is shorter)."""
+    polyline = np.vstack([np.zeros((1, 2)), path_ego])
+    arc_m = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(polyline, axis=0), axis=1))])
+    aim_x = float(np.interp(lookahead_m, arc_m, polyline[:, 0])) + config.rear_axle_to_centre_m
+    aim_y = float(np.interp(lookahead_m, arc_m, polyline[:, 1]))
+    alpha = math.atan2(aim_y, aim_x)
+    steer_rad = math.atan2(2.0 * config.wheelbase_m * math.sin(alpha), max(math.hypot(aim_x, aim_y), 1.0))
+    return min(max(steer_rad / config.max_steer_rad, -1.0), 1.0)
 
 
 def _point_at(points: np.ndarray, index: float) -> np.ndarray:

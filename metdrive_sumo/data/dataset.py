@@ -26,7 +26,9 @@ and one small zstd decompression per sample. The content hash is the SHA-256 of 
 
 A sample at frame t of an episode is kept when its label window (t, t + K * stride] lies inside
 the episode and no control executed in [t, t + K * stride) was perturbed: the recovery after a
-perturbation burst is learned, the burst itself never shows up in a label.
+perturbation burst is learned, the burst itself never shows up in a label. A path label (``path``,
+with ``num_path_points``) is NaN, unknown, where the episode ends before it or a control executed
+while the ego drove it was perturbed.
 """
 
 from __future__ import annotations
@@ -50,8 +52,9 @@ import zstandard
 
 from metdrive_sumo.control.pid import ControllerConfig
 from metdrive_sumo.data.episode import EpisodeInfo, decode_jpeg_rgb, read_episode
-from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, controller_controls, future_waypoints,
-                                         history_features, light_hazards, smooth_controls, target_point_ego)
+from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, controller_controls, future_path,
+                                         future_waypoints, history_features, light_hazards, path_end_row,
+                                         smooth_controls, target_point_ego, track_arc_m)
 from metdrive_sumo.types import Route
 from metdrive_sumo.world.route import RouteError, route_through, with_target_rule
 from metdrive_sumo.world.sumo import read_net
@@ -243,13 +246,14 @@ class EpisodeDataset(torch.utils.data.Dataset):
     A sample is a dict of float32 tensors: ``image`` (3, H, W) in [0, 1], ``bev`` (C, H, W),
     ``history`` (history_len, 5) from features.history_features, ``target_point`` (2,) and
     ``waypoints`` (num_waypoints, 2) in the ego frame (x forward, y left, metres), ``speed_mps`` () and
-    ``occupancy`` (1, H / 4, W / 4) in {0, 1}, the other actors on the BEV's extent, and
-    ``light_hazard`` () in {0, 1}, a light to stop for ahead.
+    ``occupancy`` (1, H / 4, W / 4) in {0, 1}, the other actors on the BEV's extent,
+    ``light_hazard`` () in {0, 1}, a light to stop for ahead, and ``path`` (num_path_points, 2), points
+    ``path_spacing_m`` apart along the ego's future track (features.future_path; NaN where unknown).
     ``control_smoothing_rows`` > 1 averages the history's controls (features.smooth_controls).
     ``history_controls``: "recorded" keeps the controls the recording applied; "controller" replaces them
     by TransFuser's controller following the recorded path (features.controller_controls), which is
     what a learned agent's history holds in the closed loop, with the controller's ``steer_gain``
-    (control.pid.ControllerConfig). ``target_rule`` places the target points (world.route.with_target_rule).
+    (control.pid.ControllerConfig), steering along the path when the model has a path head. ``target_rule`` places the target points (world.route.with_target_rule).
 
     Attributes: ``manifest`` (the cache's manifest.json), ``content_hash``, ``frames`` ((S,) global
     frame of each sample), ``starts`` ((E + 1,) first frame of each episode, then N), ``states``
@@ -258,7 +262,8 @@ class EpisodeDataset(torch.utils.data.Dataset):
 
     def __init__(self, folder: str | Path, history_len: int = 8, history_dt_s: float = 0.5,
                  num_waypoints: int = 4, waypoint_dt_s: float = 0.5, control_smoothing_rows: int = 1,
-                 history_controls: str = "recorded", target_rule: str = "junctions", steer_gain: float = 1.0) -> None:
+                 history_controls: str = "recorded", target_rule: str = "junctions", steer_gain: float = 1.0,
+                 num_path_points: int = 0, path_spacing_m: float = 1.0) -> None:
         self.folder = Path(folder)
         self.manifest = build_cache(self.folder, target_rule=target_rule)
         self.cache = self.folder / CACHE_DIR
@@ -267,6 +272,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
         self.history_stride = _rows(history_dt_s, rate, "history_dt_s")
         self.num_waypoints = num_waypoints
         self.waypoint_stride = _rows(waypoint_dt_s, rate, "waypoint_dt_s")
+        self.num_path_points, self.path_spacing_m = num_path_points, path_spacing_m
         self.starts = np.load(self.cache / "episodes.npy")
         if history_controls not in HISTORY_CONTROLS:
             raise DatasetError(f"history_controls must be one of {', '.join(HISTORY_CONTROLS)}, got {history_controls!r}")
@@ -274,9 +280,13 @@ class EpisodeDataset(torch.utils.data.Dataset):
         episodes = [states[a:b] for a, b in zip(self.starts[:-1], self.starts[1:])]
         if history_controls == "controller":
             controller = ControllerConfig(step_dt_s=1.0 / rate, waypoint_dt_s=waypoint_dt_s, steer_gain=steer_gain)
-            episodes = [controller_controls(rows, num_waypoints, controller) for rows in episodes]
+            episodes = [controller_controls(rows, num_waypoints, controller, num_path_points, path_spacing_m)
+                        for rows in episodes]
         self.states = np.concatenate([smooth_controls(rows, control_smoothing_rows) for rows in episodes])
-        self.frames = self._sample_frames(np.load(self.cache / "perturbed.npy"))
+        perturbed = np.load(self.cache / "perturbed.npy")
+        self.frames = self._sample_frames(perturbed)
+        self.arc_m = np.concatenate([track_arc_m(rows) for rows in episodes])  # per episode, from its first row
+        self.path_known = self._path_known(perturbed)
         self._files: dict[str, np.ndarray] | None = None  # memory maps, opened per process on first use
 
     @property
@@ -292,6 +302,20 @@ class EpisodeDataset(torch.utils.data.Dataset):
             frames = np.arange(start, max(start, end - horizon))
             keep.append(frames[perturbed_before[frames + horizon] == perturbed_before[frames]])
         return np.concatenate(keep) if keep else np.zeros(0, np.int64)
+
+    def _path_known(self, perturbed: np.ndarray) -> np.ndarray:
+        """(N,) bool: the frame's path label lies inside its episode and was driven without perturbation."""
+        known = np.zeros(len(self.states), bool)
+        if not self.num_path_points:
+            return known
+        perturbed_before = np.concatenate([[0], np.cumsum(perturbed)])
+        for start, end in zip(self.starts[:-1].tolist(), self.starts[1:].tolist()):
+            arc_m = self.arc_m[start:end]
+            for row in range(end - start):
+                last = path_end_row(arc_m, row, self.num_path_points, self.path_spacing_m)
+                known[start + row] = (last < end - start
+                                      and perturbed_before[start + last] == perturbed_before[start + row])
+        return known
 
     def __len__(self) -> int:
         return len(self.frames)
@@ -335,7 +359,15 @@ class EpisodeDataset(torch.utils.data.Dataset):
             "speed_mps": torch.tensor(states[row, COLUMNS["speed_mps"]], dtype=torch.float32),
             "occupancy": torch.from_numpy(files["occupancy"][frame][None].astype(np.float32)),
             "light_hazard": torch.tensor(float(files["light_hazard"][frame])),
+            "path": torch.from_numpy(self._path_label(states, frame, row)),
         }
+
+    def _path_label(self, states: np.ndarray, frame: int, row: int) -> np.ndarray:
+        """(num_path_points, 2) float32 path label of a frame, NaN when it is unknown."""
+        if not self.path_known[frame]:
+            return np.full((self.num_path_points, 2), np.nan, np.float32)
+        episode_arc_m = self.arc_m[frame - row:frame - row + len(states)]
+        return future_path(states, row, self.num_path_points, self.path_spacing_m, episode_arc_m)
 
 
 def _rows(dt_s: float, policy_hz: float, name: str) -> int:

@@ -5,7 +5,10 @@ Per policy step the loop (or a recording) yields an `EgoRecord`. From a sequence
   [theta_rad (heading relative to the current heading), steer, throttle, dx, dy], where (dx, dy)
   is the unit vector to that step's target point in the *current* ego frame;
 - the target point in the current ego frame (metres, x forward, y left);
-- the future waypoints (labels): the ego's own future positions in the current ego frame.
+- the future waypoints (labels): the ego's own future positions in the current ego frame;
+- the future path (labels of the path head): points a fixed distance apart along the ego's own future
+  track, in the current ego frame. Unlike the waypoints they keep their spacing when the ego is slow,
+  so steering from them does not weaken with speed (TransFuser++'s path checkpoints).
 """
 
 from __future__ import annotations
@@ -22,7 +25,8 @@ HISTORY_FEATURES = ("theta_rad", "steer", "throttle", "dx", "dy")  # the tempora
 HISTORY_CONTROLS = ("controller", "recorded")  # where training takes the history's controls from
 
 __all__ = ["HISTORY_CONTROLS", "HISTORY_FEATURES", "EgoRecord", "ego_records_to_array", "history_features",
-           "target_point_ego", "future_waypoints", "next_target", "to_ego_frame", "smooth_controls",
+           "target_point_ego", "future_waypoints", "track_arc_m", "future_path", "path_end_row",
+           "next_target", "to_ego_frame", "smooth_controls",
            "controller_controls"]
 
 
@@ -95,10 +99,12 @@ def smooth_controls(states: np.ndarray, window: int) -> np.ndarray:
     return smoothed
 
 
-def controller_controls(states: np.ndarray, num_waypoints: int, config: ControllerConfig) -> np.ndarray:
+def controller_controls(states: np.ndarray, num_waypoints: int, config: ControllerConfig,
+                        num_path_points: int = 0, path_spacing_m: float = 1.0) -> np.ndarray:
     """A copy of one episode's (N, 11) states (rows ``config.step_dt_s`` apart) whose steer, throttle and
     brake are what TransFuser's controller applies when it follows the episode's own future waypoints
-    (``num_waypoints``, ``config.waypoint_dt_s`` apart).
+    (``num_waypoints``, ``config.waypoint_dt_s`` apart) and, with ``num_path_points``, steers along its
+    own future path (``path_spacing_m`` apart), as a model with a path head drives.
 
     The closed loop's history holds the controller's outputs, not the expert's (pure pursuit and
     smooth pedals; the controller's throttle is nearly 0 or 0.75), so training reads the same kind.
@@ -109,11 +115,13 @@ def controller_controls(states: np.ndarray, num_waypoints: int, config: Controll
     waypoint_stride = round(config.waypoint_dt_s / config.step_dt_s)
     state = ControllerState(config)
     columns = [COLUMNS["steer"], COLUMNS["throttle"], COLUMNS["brake"]]
+    arc_m = track_arc_m(states)
     for row in range(len(states) - 1):
         waypoints = future_waypoints(states, row, num_waypoints, waypoint_stride)
-        if waypoints is None:
+        path = future_path(states, row, num_path_points, path_spacing_m, arc_m) if num_path_points else None
+        if waypoints is None or (num_path_points and path is None):
             break
-        control = waypoints_to_control(waypoints, float(states[row, COLUMNS["speed_mps"]]), state).control
+        control = waypoints_to_control(waypoints, float(states[row, COLUMNS["speed_mps"]]), state, path_ego=path).control
         relabelled[row + 1, columns] = control.steer, control.throttle, control.brake
     return relabelled
 
@@ -135,6 +143,34 @@ def future_waypoints(states: np.ndarray, current: int, count: int, stride: int) 
     now = states[current]
     return to_ego_frame(states[rows][:, [COLUMNS["x_m"], COLUMNS["y_m"]]], now[COLUMNS["x_m"]], now[COLUMNS["y_m"]],
                         now[COLUMNS["heading_rad"]]).astype(np.float32)
+
+
+def track_arc_m(states: np.ndarray) -> np.ndarray:
+    """(N,) distance the ego has driven at each row of an (N, 11) state array, from the first row."""
+    steps_m = np.linalg.norm(np.diff(states[:, [COLUMNS["x_m"], COLUMNS["y_m"]]], axis=0), axis=1)
+    return np.concatenate([[0.0], np.cumsum(steps_m)])
+
+
+def future_path(states: np.ndarray, current: int, count: int, spacing_m: float,
+                arc_m: np.ndarray | None = None) -> np.ndarray | None:
+    """(count, 2) float32 points ``spacing_m``, 2 * ``spacing_m``, ... further along the ego's own track than
+    row ``current`` (linear between rows), in the current ego frame; None when the episode ends first.
+    ``arc_m`` is :func:`track_arc_m` of ``states`` (computed when not given)."""
+    arc_m = track_arc_m(states) if arc_m is None else arc_m
+    wanted_m = arc_m[current] + spacing_m * np.arange(1, count + 1)
+    if count == 0 or wanted_m[-1] > arc_m[-1]:
+        return None
+    ahead = slice(current, path_end_row(arc_m, current, count, spacing_m) + 1)
+    track = states[ahead][:, [COLUMNS["x_m"], COLUMNS["y_m"]]]
+    points = np.column_stack([np.interp(wanted_m, arc_m[ahead], track[:, 0]),
+                              np.interp(wanted_m, arc_m[ahead], track[:, 1])])
+    now = states[current]
+    return to_ego_frame(points, now[COLUMNS["x_m"]], now[COLUMNS["y_m"]], now[COLUMNS["heading_rad"]]).astype(np.float32)
+
+
+def path_end_row(arc_m: np.ndarray, current: int, count: int, spacing_m: float) -> int:
+    """The last row :func:`future_path` reads for row ``current`` (may be past the end when it has none)."""
+    return int(np.searchsorted(arc_m, arc_m[current] + count * spacing_m))
 
 
 def next_target(route: Route, route_index: int) -> tuple[np.ndarray, int]:

@@ -74,6 +74,8 @@ class ModelConfig:
     gru_hidden: int = 64
     num_waypoints: int = 4
     waypoint_dt_s: float = 0.5
+    num_path_points: int = 0  # a second GRU decoder's points along the way ahead; 0: no path head
+    path_spacing_m: float = 1.0  # between path points, the first this far ahead
     # loss
     tg_alpha: float = 1.0  # weight of the recent-history / near-waypoint term
     tg_beta: float = 0.5  # weight of the past-history / far-waypoint term
@@ -82,6 +84,7 @@ class ModelConfig:
     occupancy_weight: float = 0.0  # weight of the auxiliary BEV occupancy loss; 0: no occupancy head
     occupancy_pos_weight: float = 5.0  # BCE weight of occupied cells (a few percent of the grid)
     light_weight: float = 0.0  # weight of the auxiliary light-hazard BCE; 0: no light head
+    path_weight: float = 1.0  # weight of the path head's L1 loss
 
     def __post_init__(self) -> None:
         for name in ("image_hw", "bev_hw", "widths", "image_depths", "lidar_depths",
@@ -104,6 +107,8 @@ class ModelConfig:
                              "d_model, and d_model must be even")
         if self.occupancy_weight < 0 or self.light_weight < 0 or self.occupancy_pos_weight <= 0:
             raise ValueError("need occupancy_weight >= 0, light_weight >= 0 and occupancy_pos_weight > 0")
+        if self.num_path_points not in (0, *range(2, 65)) or not self.path_spacing_m > 0 or self.path_weight < 0:
+            raise ValueError("need num_path_points 0 (no path head) or 2 to 64, path_spacing_m > 0 and path_weight >= 0")
         if self.occupancy_weight > 0 and stages < 2:
             raise ValueError("an occupancy head needs at least 2 stages (it adds the second one's map)")
         if len(self.image_pool_hw) != 2 or min(self.image_pool_hw) < 1:

@@ -1,7 +1,8 @@
 """A frozen TorchScript copy of a network for driving: fixed input shapes, faster on CPU.
 
-Out come the waypoints and, for a model with auxiliary heads, their probabilities: the BEV
-``occupancy`` (B, 1, h, w) and the ``light`` hazard (B,), each only if the model has that head.
+Out come the waypoints, the ``path`` (B, P, 2) of a model with a path head and, for a model with
+auxiliary heads, their probabilities: the BEV ``occupancy`` (B, 1, h, w) and the ``light`` hazard (B,),
+each only if the model has that head.
 
 Tracing records the forward pass for one set of input shapes (the closed loop's batch of one);
 freezing then folds batch norms into convolutions and inlines the weights. On this 2-core CPU the
@@ -32,7 +33,8 @@ class _PositionalInputs(nn.Module):
 
     def forward(self, *tensors: torch.Tensor) -> tuple[torch.Tensor, ...]:
         output = self.model(dict(zip(self.keys, tensors)), with_aux=self.model.has_aux_heads)
-        return (output["waypoints"], *(torch.sigmoid(output[key]) for key in self.model.aux_output_keys))
+        path = (output["path"],) if "path" in output else ()
+        return (output["waypoints"], *path, *(torch.sigmoid(output[key]) for key in self.model.aux_output_keys))
 
 
 class FrozenDriver:
@@ -42,7 +44,8 @@ class FrozenDriver:
     def __init__(self, model: METDrive, example: Mapping[str, torch.Tensor]) -> None:
         model.check_inputs(example)  # a bad example fails here with its own message, not inside the tracer
         self.keys = tuple(model.input_shapes())
-        self.outputs = ("waypoints", *(AUX_OUTPUTS[key] for key in model.aux_output_keys))
+        path = ("path",) if model.path_decoder is not None else ()
+        self.outputs = ("waypoints", *path, *(AUX_OUTPUTS[key] for key in model.aux_output_keys))
         self.shapes = {key: tuple(example[key].shape) for key in self.keys}
         wrapper = _PositionalInputs(model, self.keys).eval()
         with torch.no_grad(), warnings.catch_warnings():

@@ -31,7 +31,8 @@ the stop-gradient the TG term would also drag the full prediction toward the wea
 
 Total loss = L1(ŷ, ground truth) + λ · L_TG (λ = ``ModelConfig.tg_weight``), plus, with an
 occupancy head, ``occupancy_weight`` · the auxiliary BEV occupancy BCE (:func:`occupancy_loss`) and,
-with a light head, ``light_weight`` · the light-hazard BCE (:func:`light_loss`).
+with a light head, ``light_weight`` · the light-hazard BCE (:func:`light_loss`) and, with a path head,
+``path_weight`` · the L1 of its points (:func:`path_l1_loss`).
 """
 
 from __future__ import annotations
@@ -43,6 +44,15 @@ import torch.nn.functional as F
 def waypoint_l1_loss(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """Mean absolute error over batch, waypoints and x/y (TransFuser's loss_wp)."""
     return torch.mean(torch.abs(predicted - target))
+
+
+def path_l1_loss(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Mean absolute error of (B, P, 2) path points over the samples whose label is known (finite);
+    zero when none is."""
+    known = torch.isfinite(target).all(dim=2).all(dim=1)
+    if not known.any():
+        return predicted.sum() * 0.0
+    return torch.mean(torch.abs(predicted[known] - target[known]))
 
 
 def temporal_guidance_loss(full: torch.Tensor, recent: torch.Tensor, past: torch.Tensor,

@@ -8,7 +8,9 @@ Inputs, a dict of batch-first float32 tensors:
 - ``speed_mps`` (B,) only when ``config.use_speed``.
 
 Output: ``waypoints`` (B, K, 2) ego frame metres, ``waypoint_dt_s`` apart as trained (TransFuser:
-the first 0.5 s ahead). With ``with_partials=True`` also ``waypoints_recent`` and
+the first 0.5 s ahead); with a path head (``num_path_points`` > 0) also ``path`` (B, P, 2), points
+``path_spacing_m`` apart along the way ahead, decoded from the full features by a GRU decoder of its
+own. With ``with_partials=True`` also ``waypoints_recent`` and
 ``waypoints_past``, decoded from the temporal features masked to the recent / past half of the
 history (see :mod:`.losses`). The three decodes run as one batch of 3B. With
 ``with_aux=True`` also the outputs of the auxiliary heads the model has: ``occupancy_logits``
@@ -25,7 +27,7 @@ from torch import nn
 
 from .config import ModelConfig
 from .decoder import WaypointDecoder
-from .losses import light_loss, occupancy_loss, temporal_guidance_loss, waypoint_l1_loss
+from .losses import light_loss, occupancy_loss, path_l1_loss, temporal_guidance_loss, waypoint_l1_loss
 from .perception import PerceptionBranch
 from .temporal import HISTORY_FEATURES, WINDOWS, TemporalBranch, window_keep_mask
 
@@ -42,6 +44,8 @@ class METDrive(nn.Module):
         self.temporal = TemporalBranch(config) if config.has_temporal_branch else None
         fused_dim = config.feature_dim + (config.temporal_dim if self.temporal is not None else 0)
         self.decoder = WaypointDecoder(fused_dim, config.join_sizes, config.gru_hidden, config.num_waypoints)
+        self.path_decoder = (WaypointDecoder(fused_dim, config.join_sizes, config.gru_hidden, config.num_path_points)
+                             if config.num_path_points else None)
 
     def forward(self, inputs: Mapping[str, torch.Tensor], with_partials: bool = False,
                 with_aux: bool = False) -> dict[str, torch.Tensor]:
@@ -52,21 +56,27 @@ class METDrive(nn.Module):
         if self.temporal is None:
             if with_partials:
                 raise ValueError(f"variant {self.config.variant!r} has no temporal branch to mask")
-            return {"waypoints": self.decoder(geometric, target_point), **output}
+            return {"waypoints": self.decoder(geometric, target_point), **self._path(geometric, target_point), **output}
         if not with_partials:
-            temporal = self.temporal(inputs["history"], None)
-            return {"waypoints": self.decoder(torch.cat([geometric, temporal], dim=1), target_point), **output}
+            fused = torch.cat([geometric, self.temporal(inputs["history"], None)], dim=1)
+            return {"waypoints": self.decoder(fused, target_point), **self._path(fused, target_point), **output}
         batch, windows = geometric.shape[0], len(WINDOWS)
         keep = torch.stack([window_keep_mask(self.config.history_len, w) for w in WINDOWS])
         keep = keep.to(geometric.device).repeat_interleave(batch, dim=0)
         temporal = self.temporal(inputs["history"].repeat(windows, 1, 1), keep)
         fused = torch.cat([geometric.repeat(windows, 1), temporal], dim=1)
         waypoints = self.decoder(fused, target_point.repeat(windows, 1)).split(batch)
-        return {**{OUTPUT_KEYS[w]: wp for w, wp in zip(WINDOWS, waypoints)}, **output}
+        full = fused[WINDOWS.index("full") * batch:][:batch]
+        return {**{OUTPUT_KEYS[w]: wp for w, wp in zip(WINDOWS, waypoints)}, **self._path(full, target_point), **output}
+
+    def _path(self, fused: torch.Tensor, target_point: torch.Tensor) -> dict[str, torch.Tensor]:
+        """{"path": (B, P, 2)} from the fused features, or {} without a path head."""
+        return {} if self.path_decoder is None else {"path": self.path_decoder(fused, target_point)}
 
     def loss(self, batch: Mapping[str, torch.Tensor]) -> dict[str, torch.Tensor]:
-        """``batch`` = model inputs + ground-truth ``waypoints`` (B, K, 2) (+ ``occupancy`` (B, 1, h, w)
-        and ``light_hazard`` (B,) for the auxiliary heads) -> {loss, l1, tg, occupancy, light} scalars."""
+        """``batch`` = model inputs + ground-truth ``waypoints`` (B, K, 2) (+ ``occupancy`` (B, 1, h, w),
+        ``light_hazard`` (B,) and ``path`` (B, P, 2), NaN where unknown, for the auxiliary heads)
+        -> {loss, l1, tg, occupancy, light, path} scalars."""
         c = self.config
         output = self(batch, with_partials=c.uses_tg_loss, with_aux=self.has_aux_heads)
         l1 = waypoint_l1_loss(output["waypoints"], batch["waypoints"])
@@ -75,7 +85,8 @@ class METDrive(nn.Module):
             tg = temporal_guidance_loss(output["waypoints"], output["waypoints_recent"], output["waypoints_past"],
                                         c.tg_alpha, c.tg_beta, c.tg_detach_full)
         aux = self.aux_losses(output, batch)
-        total = l1 + c.tg_weight * tg + c.occupancy_weight * aux["occupancy"] + c.light_weight * aux["light"]
+        total = (l1 + c.tg_weight * tg + c.occupancy_weight * aux["occupancy"] + c.light_weight * aux["light"]
+                 + c.path_weight * aux["path"])
         return {"loss": total, "l1": l1, "tg": tg, **aux}
 
     @property
@@ -89,9 +100,12 @@ class METDrive(nn.Module):
         return bool(self.aux_output_keys)
 
     def aux_losses(self, output: Mapping[str, torch.Tensor], batch: Mapping[str, torch.Tensor]) -> dict[str, torch.Tensor]:
-        """{occupancy, light} BCE losses of the auxiliary heads' outputs (zero for a head the model lacks)."""
+        """{occupancy, light} BCE losses and the path L1 of the auxiliary heads' outputs (zero for a head
+        the model lacks)."""
         zero = output["waypoints"].new_zeros(())
-        losses = {"occupancy": zero, "light": zero}
+        losses = {"occupancy": zero, "light": zero, "path": zero}
+        if "path" in output:
+            losses["path"] = path_l1_loss(output["path"], batch["path"])
         if "occupancy_logits" in output:
             losses["occupancy"] = occupancy_loss(output["occupancy_logits"], batch["occupancy"],
                                                  self.config.occupancy_pos_weight)

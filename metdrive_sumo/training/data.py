@@ -3,8 +3,9 @@
 A sample is a dict of arrays or tensors (as ``metdrive_sumo.data.dataset`` yields them):
 ``image`` (3, H, W) float32 in [0, 1], ``bev`` (C, H, W) float32, ``history`` (n, 5),
 ``target_point`` (2,) ego frame metres, ``waypoints`` (K, 2) ego frame metres (the labels),
-``speed_mps`` a scalar, ``occupancy`` (1, h, w) and ``light_hazard`` a scalar (the auxiliary labels).
-Other keys are ignored.
+``speed_mps`` a scalar, ``occupancy`` (1, h, w) and ``light_hazard`` a scalar (the auxiliary labels),
+and, for a model with a path head, ``path`` (P, 2) ego frame metres, NaN where unknown. Other keys are
+ignored.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfi
 from metdrive_sumo.training.spec import InputSpec, sensor_preset_of
 
 SAMPLE_KEYS = ("image", "bev", "history", "target_point", "speed_mps", "waypoints", "occupancy", "light_hazard")
+OPTIONAL_SAMPLE_KEYS = ("path",)
 
 
 @dataclass(frozen=True)
@@ -70,12 +72,13 @@ def split_by_episode(episodes: Sequence[str], val_fraction: float, seed: int) ->
 
 
 def collate(samples: list[dict]) -> dict[str, torch.Tensor]:
-    """Stack sample dicts into a float32 batch of the model inputs and the waypoint labels."""
+    """Stack sample dicts into a float32 batch of the model inputs and the labels."""
     missing = [key for key in SAMPLE_KEYS if key not in samples[0]]
     if missing:
         raise ValueError(f"training samples lack {', '.join(map(repr, missing))} (have {', '.join(samples[0])})")
+    keys = SAMPLE_KEYS + tuple(key for key in OPTIONAL_SAMPLE_KEYS if key in samples[0])
     return {key: torch.stack([torch.as_tensor(sample[key], dtype=torch.float32) for sample in samples])
-            for key in SAMPLE_KEYS}
+            for key in keys}
 
 
 def open_training_data(folder: str | Path, config: ModelConfig, history_dt_s: float = 0.5,
@@ -84,14 +87,15 @@ def open_training_data(folder: str | Path, config: ModelConfig, history_dt_s: fl
     """A folder of recorded episodes (data.dataset.EpisodeDataset) as training data for ``config``'s model.
 
     The history is ``config.history_len`` steps ``history_dt_s`` apart; the labels are the model's
-    ``num_waypoints`` waypoints ``waypoint_dt_s`` apart. Each sample's episode is its recording file.
+    ``num_waypoints`` waypoints ``waypoint_dt_s`` apart (and its ``num_path_points`` path points). Each sample's episode is its recording file.
     ``control_smoothing_rows``, ``history_controls``, ``target_rule`` and ``steer_gain`` are as for
     data.dataset.EpisodeDataset.
     """
     from metdrive_sumo.data.dataset import EpisodeDataset
 
     dataset = EpisodeDataset(folder, config.history_len, history_dt_s, config.num_waypoints, config.waypoint_dt_s,
-                             control_smoothing_rows, history_controls, target_rule, steer_gain)
+                             control_smoothing_rows, history_controls, target_rule, steer_gain,
+                             config.num_path_points, config.path_spacing_m)
     manifest = dataset.manifest
     rig = RigConfig(CameraConfig(**manifest["rig"]["camera"]), LidarConfig(**manifest["rig"]["lidar"]),
                     BevConfig(**manifest["rig"]["bev"]))

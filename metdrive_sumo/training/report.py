@@ -15,8 +15,9 @@ import matplotlib.pyplot as plt  # noqa: E402  (after choosing the file-only bac
 
 from metdrive_sumo.evaluation.results import write_text_atomic  # noqa: E402
 
-LOG_COLUMNS = ("epoch", "lr", "train_loss", "train_l1", "train_tg", "train_occupancy", "train_light", "val_l1",
-               "val_tg", "val_occupancy", "val_light", "val_ade_m", "val_fde_m", "train_samples_per_s", "epoch_s")
+LOG_COLUMNS = ("epoch", "lr", "train_loss", "train_l1", "train_tg", "train_occupancy", "train_light", "train_path",
+               "val_l1", "val_tg", "val_occupancy", "val_light", "val_path", "val_ade_m", "val_fde_m",
+               "train_samples_per_s", "epoch_s")
 
 
 def write_log_csv(path: Path, history: list[dict[str, float]]) -> None:

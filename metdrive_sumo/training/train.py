@@ -255,7 +255,8 @@ def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Opt
                  scheduler: torch.optim.lr_scheduler.LRScheduler, settings: TrainSettings, rig: RigConfig,
                  on_step: Any) -> dict[str, float]:
     model.train()
-    sums, count = {"train_loss": 0.0, "train_l1": 0.0, "train_tg": 0.0, "train_occupancy": 0.0, "train_light": 0.0}, 0
+    sums, count = {"train_loss": 0.0, "train_l1": 0.0, "train_tg": 0.0, "train_occupancy": 0.0, "train_light": 0.0,
+                   "train_path": 0.0}, 0
     for step, batch in enumerate(loader):
         batch = shift_viewpoints(batch, rig, settings.viewpoint)
         losses = model.loss(drop_history_controls(batch, settings.history_dropout))
@@ -267,7 +268,7 @@ def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Opt
         optimizer.step()
         scheduler.step()
         size = len(batch["waypoints"])
-        for key in ("loss", "l1", "tg", "occupancy", "light"):
+        for key in ("loss", "l1", "tg", "occupancy", "light", "path"):
             sums[f"train_{key}"] += losses[key].item() * size
         count += size
         on_step(f"loss {sums['train_loss'] / count:.3f}")
@@ -279,7 +280,8 @@ def evaluate(model: METDrive, loader: DataLoader) -> dict[str, float]:
     """Validation L1, TG and auxiliary losses, ADE and FDE (metres) of the full-span prediction, in eval mode."""
     model.eval()
     config = model.config
-    sums = {"val_l1": 0.0, "val_tg": 0.0, "val_occupancy": 0.0, "val_light": 0.0, "val_ade_m": 0.0, "val_fde_m": 0.0}
+    sums = {"val_l1": 0.0, "val_tg": 0.0, "val_occupancy": 0.0, "val_light": 0.0, "val_path": 0.0, "val_ade_m": 0.0,
+            "val_fde_m": 0.0}
     count = 0
     for batch in loader:
         output = model(batch, with_partials=config.uses_tg_loss, with_aux=model.has_aux_heads)

@@ -15,7 +15,8 @@ negative), turned by ``yaw_rad`` (counter-clockwise):
   sensor wherever it stands;
 - waypoints: the recorded future positions pulled toward the new pose by a weight falling linearly
   from 1 at the ego to 0 once ``rejoin_m`` have been travelled along them, so the label path leaves
-  from the new pose and rejoins the recorded one; then expressed in the new ego frame;
+  from the new pose and rejoins the recorded one; then expressed in the new ego frame. Path labels
+  (``path``) likewise;
 - target point: the same point in the new frame; history: past headings relative to the new heading
   (the ego is taken to have just turned by ``yaw_rad``), target directions rotated into the new frame.
 
@@ -82,10 +83,9 @@ def view_from(batch: dict[str, torch.Tensor], lateral_m: torch.Tensor, yaw_rad: 
     if "occupancy" in batch:
         out["occupancy"] = _warp_grid(batch["occupancy"], lateral_m, yaw_rad, rig,
                                       rig.bev.pixels_per_m / OCCUPANCY_DOWNSAMPLE)
-    waypoints = batch["waypoints"]
-    steps_m = torch.diff(waypoints, dim=1, prepend=torch.zeros_like(waypoints[:, :1])).norm(dim=-1)
-    pull = (1 - steps_m.cumsum(dim=1) / rejoin_m).clamp(min=0)[..., None]
-    out["waypoints"] = to_pose_frame(waypoints + pull * _offset(lateral_m), lateral_m, yaw_rad)
+    for key in ("waypoints", "path"):
+        if key in batch:
+            out[key] = _rejoined(batch[key], lateral_m, yaw_rad, rejoin_m)
     out["target_point"] = to_pose_frame(batch["target_point"][:, None], lateral_m, yaw_rad)[:, 0]
     if "history" in batch:
         history = batch["history"].clone()
@@ -94,6 +94,14 @@ def view_from(batch: dict[str, torch.Tensor], lateral_m: torch.Tensor, yaw_rad: 
         history[..., [DX, DY]] = _rotate(history[..., [DX, DY]], -yaw_rad)
         out["history"] = history
     return out
+
+
+def _rejoined(track_m: torch.Tensor, lateral_m: torch.Tensor, yaw_rad: torch.Tensor, rejoin_m: float) -> torch.Tensor:
+    """(B, K, 2) future ego-frame points pulled toward the poses, fully at the ego and not at all once
+    ``rejoin_m`` have been travelled along them, in the poses' frames."""
+    steps_m = torch.diff(track_m, dim=1, prepend=torch.zeros_like(track_m[:, :1])).norm(dim=-1)
+    pull = (1 - steps_m.cumsum(dim=1) / rejoin_m).clamp(min=0)[..., None]
+    return to_pose_frame(track_m + pull * _offset(lateral_m), lateral_m, yaw_rad)
 
 
 def to_pose_frame(xy_m: torch.Tensor, lateral_m: torch.Tensor, yaw_rad: torch.Tensor) -> torch.Tensor:
