@@ -12,6 +12,7 @@ import torch
 
 from metdrive_sumo.agents.metdrive import MetDriveAgent, SafetyBox, way_ahead_occupied
 from metdrive_sumo.agents.registry import AGENTS, AgentSpec, default_checkpoint, make_agent
+from metdrive_sumo.control.pid import pure_pursuit_steer
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, save_checkpoint
 from metdrive_sumo.sensors import LidarConfig
@@ -115,6 +116,18 @@ def test_bad_checkpoints_give_one_clear_error(tmp_path: Path) -> None:
 def test_the_agent_steers_with_the_gain_its_checkpoint_was_trained_with(tmp_path: Path) -> None:
     agent = make_agent(AgentSpec("metdrive", write_checkpoint(tmp_path / "g2.pt", spec=InputSpec(steer_gain=2.0))))
     assert agent.controller_config.steer_gain == 2.0
+
+
+def test_a_path_head_agent_steers_along_its_predicted_path(tmp_path: Path) -> None:
+    agent = make_agent(AgentSpec("metdrive", write_checkpoint(tmp_path / "path.pt", num_path_points=10)))
+    drive(agent, seconds=1.0)
+    config, path = agent.controller_config, agent.last_outputs["path"][0].numpy()
+    speed_mps = agent._history[-1].speed_mps  # the last step's
+    lookahead_m = config.path_lookahead_m + config.path_lookahead_per_mps * speed_mps
+    assert path.shape == (10, 2) and agent.non_finite_events == 0
+    assert agent.last_result.control.steer == pytest.approx(pure_pursuit_steer(path, lookahead_m, config))
+    with pytest.raises(CheckpointError, match="other inputs or waypoints"):
+        make_agent(AgentSpec("metdrive", tmp_path / "path.pt", ensemble=(write_checkpoint(tmp_path / "plain.pt"),)))
 
 
 def test_an_ensemble_drives_on_its_members_mean_and_refuses_a_member_of_other_inputs(tmp_path: Path) -> None:

@@ -98,6 +98,30 @@ def test_auxiliary_heads_train_the_perception_branch_and_leave_the_driving_outpu
         build_model("lite", "metdrive", **SMALL)(batch, with_aux=True)
 
 
+@pytest.mark.parametrize("variant", ["metdrive", "transfuser"])
+def test_a_path_head_learns_its_points_only_where_the_label_is_known(variant: str) -> None:
+    torch.manual_seed(0)
+    model = build_model("lite", variant, num_path_points=6, path_weight=0.5, **SMALL)
+    batch = make_batch(model.config, 3)
+    batch["path"] = torch.arange(1.0, 7.0)[None, :, None] * torch.tensor([1.0, 0.0]).expand(3, 6, 2)
+    batch["path"][1] = float("nan")  # unknown: the episode ended first, or the expert was perturbed
+    output = model.eval()(batch)
+    assert output["path"].shape == (3, 6, 2)
+    torch.testing.assert_close(output["waypoints"], model(batch, with_partials=model.config.uses_tg_loss)["waypoints"])
+    losses = model.train().loss(batch)
+    assert torch.isfinite(losses["loss"]) and losses["path"] > 0
+    torch.testing.assert_close(losses["loss"], losses["l1"] + losses["tg"] + 0.5 * losses["path"])
+    losses["path"].backward()
+    assert model.path_decoder.output.weight.grad.abs().sum() > 0
+    assert model.perception.image_encoder.stem[0].weight.grad.abs().sum() > 0
+    assert model.decoder.output.weight.grad is None  # the waypoint decoder is the other head's
+    batch["path"][:] = float("nan")
+    assert model.loss(batch)["path"] == 0.0
+    assert "path" not in build_model("lite", variant, **SMALL).eval()(batch)  # older checkpoints have no head
+    with pytest.raises(ValueError, match="num_path_points"):
+        model_config("lite", num_path_points=1)
+
+
 def test_tg_loss_zero_when_halves_agree_and_positive_otherwise() -> None:
     full = torch.randn(3, 4, 2)
     recent, past = full.clone(), full.clone()
@@ -232,11 +256,12 @@ def test_bad_checkpoints_raise_checkpoint_error(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize("variant, aux", [("metdrive", {}), ("transfuser", {}),
                                           ("metdrive", {"occupancy_weight": 1.0, "light_weight": 1.0})])
-def test_the_frozen_driver_predicts_what_the_network_does(variant: str, aux: dict[str, float]) -> None:
+@pytest.mark.parametrize("path_points", [0, 10])
+def test_the_frozen_driver_predicts_what_the_network_does(variant: str, aux: dict[str, float], path_points: int) -> None:
     from metdrive_sumo.model.inference import FrozenDriver
 
     torch.manual_seed(0)
-    model = build_model("lite", variant, **aux).eval()
+    model = build_model("lite", variant, num_path_points=path_points, **aux).eval()
     example = make_batch(model.config, 1)
     driver = FrozenDriver(model, example)
     for seed in (1, 2):  # inputs other than the traced ones
@@ -244,9 +269,12 @@ def test_the_frozen_driver_predicts_what_the_network_does(variant: str, aux: dic
         with torch.inference_mode():
             expected = model(inputs, with_aux=bool(aux))
         outputs = driver(inputs)
-        assert set(outputs) == ({"waypoints", "occupancy", "light"} if aux else {"waypoints"})
+        path = {"path"} if path_points else set()
+        assert set(outputs) == ({"waypoints", "occupancy", "light"} if aux else {"waypoints"}) | path
         assert outputs["waypoints"].shape == expected["waypoints"].shape
         assert torch.allclose(outputs["waypoints"], expected["waypoints"], atol=1e-5)
+        if path_points:
+            assert torch.allclose(outputs["path"], expected["path"], atol=1e-5)
         if aux:  # probabilities, not logits
             assert outputs["occupancy"].shape == (1, 1, 32, 32) and outputs["light"].shape == (1,)
             assert torch.allclose(outputs["occupancy"], torch.sigmoid(expected["occupancy_logits"]), atol=1e-5)

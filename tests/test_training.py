@@ -187,6 +187,29 @@ def test_light_hazard_labels_mark_lights_to_stop_for_just_ahead(recorded, data) 
     assert [data.samples[i]["light_hazard"].item() for i in rows] == [float(labels[data.samples.frames[i]]) for i in rows]
 
 
+def test_path_labels_lie_a_metre_apart_along_the_recorded_track(recorded) -> None:
+    paths = open_training_data(recorded[0], model_config("lite", num_path_points=8), history_controls="controller")
+    samples = paths.samples
+    labels = np.stack([samples[i]["path"].numpy() for i in range(0, len(samples), 10)])
+    known = np.isfinite(labels).all(axis=(1, 2))
+    assert known.mean() > 0.5 and np.isnan(labels[~known]).all()  # a label is known whole or not at all
+    for i in range(0, len(samples), 10):
+        frame, path = samples.frames[i], samples[i]["path"].numpy()
+        if not np.isfinite(path).all():
+            continue
+        episode = int(np.searchsorted(samples.starts, frame, side="right")) - 1
+        ahead = samples.states[frame:samples.starts[episode + 1]]
+        track = to_ego_frame(ahead[:, [COLUMNS["x_m"], COLUMNS["y_m"]]], *ahead[0, [COLUMNS["x_m"], COLUMNS["y_m"],
+                                                                                   COLUMNS["heading_rad"]]])
+        steps_m = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], path]), axis=0), axis=1)
+        assert np.all((steps_m > 0.97) & (steps_m < 1.0 + 1e-4))  # chords of 1 m of track
+        assert np.linalg.norm(track[:, None] - path[None], axis=2).min(axis=0).max() < 0.5  # on the track
+    end = samples.starts[1] - 1  # the first episode's last frame: no track ahead
+    assert not samples.path_known[end] and not samples.path_known[samples.starts[0]: samples.starts[1]].all()
+    steer = samples.states[samples.frames + 1, COLUMNS["steer"]]  # the controller's, steering along the path
+    assert np.isfinite(steer).all() and np.abs(steer).max() <= 1.0
+
+
 def test_training_samples_follow_the_contract(data) -> None:
     batch = collate([data.samples[i] for i in (0, 50, 100)])
     config = model_config("lite")
