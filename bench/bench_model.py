@@ -4,9 +4,10 @@ and the cost of a full training step relative to a forward pass alone.
 Each measurement runs in a fresh interpreter (thread pools are not re-sized mid-process) and
 reports the best of several repeats, so other load on a shared machine inflates it least.
 
-    /work/venv/bin/python bench/bench_model.py [--train-batch 32] [--aux]
+    /work/venv/bin/python bench/bench_model.py [--train-batch 32] [--aux] [--path-points 10]
 
-``--aux`` gives the models the shipped recipe's auxiliary heads (occupancy and light, weight 1).
+``--aux`` gives the models the auxiliary heads of ``checkpoints/metdrive-lite-aux.pt`` (occupancy and
+light, weight 1); ``--path-points`` the shipped model's path head (default 10; 0: none).
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ def synthetic_batch(model: torch.nn.Module, batch: int) -> dict[str, torch.Tenso
         "waypoints": torch.rand(batch, c.num_waypoints, 2, generator=generator) * 8,
         "occupancy": (torch.rand(batch, 1, c.bev_hw[0] // 4, c.bev_hw[1] // 4, generator=generator) > 0.9).float(),
         "light_hazard": (torch.rand(batch, generator=generator) > 0.7).float(),
+        "path": torch.rand(batch, c.num_path_points, 2, generator=generator) * 10,
     }
 
 
@@ -54,11 +56,11 @@ def best_seconds(run, calls: int, repeats: int) -> float:
     return best
 
 
-def measure(preset: str, threads: int, batch: int, train: bool, aux: bool) -> dict[str, float]:
+def measure(preset: str, threads: int, batch: int, train: bool, aux: bool, path_points: int) -> dict[str, float]:
     """Runs in the worker process: seconds per forward (and per training step when ``train``)."""
     torch.set_num_threads(threads)
     torch.manual_seed(0)
-    model = build_model(preset, "metdrive", **(AUX_WEIGHTS if aux else {}))
+    model = build_model(preset, "metdrive", num_path_points=path_points, **(AUX_WEIGHTS if aux else {}))
     inputs = synthetic_batch(model, batch)
     calls, repeats = (20, 5) if preset == "lite" and batch == 1 else (2, 3)
     model.eval()
@@ -80,8 +82,9 @@ def measure(preset: str, threads: int, batch: int, train: bool, aux: bool) -> di
     return result
 
 
-def in_subprocess(preset: str, threads: int, batch: int, train: bool, aux: bool) -> dict[str, float]:
-    command = [sys.executable, __file__, "--worker", preset, str(threads), str(batch), str(int(train)), str(int(aux))]
+def in_subprocess(preset: str, threads: int, batch: int, train: bool, aux: bool, path_points: int) -> dict[str, float]:
+    command = [sys.executable, __file__, "--worker", preset, str(threads), str(batch), str(int(train)), str(int(aux)),
+               str(path_points)]
     output = subprocess.run(command, check=True, capture_output=True, text=True).stdout
     return json.loads(output.strip().splitlines()[-1])
 
@@ -90,25 +93,27 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--train-batch", type=int, default=32)
     parser.add_argument("--aux", action="store_true", help="with the occupancy and light heads")
-    parser.add_argument("--worker", nargs=5, help=argparse.SUPPRESS)
+    parser.add_argument("--path-points", type=int, default=10, help="points of the path head (0: none)")
+    parser.add_argument("--worker", nargs=6, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker:
-        preset, threads, batch, train, aux = args.worker
-        print(json.dumps(measure(preset, int(threads), int(batch), bool(int(train)), bool(int(aux)))))
+        preset, threads, batch, train, aux, path_points = args.worker
+        print(json.dumps(measure(preset, int(threads), int(batch), bool(int(train)), bool(int(aux)), int(path_points))))
         return
 
-    heads = ", occupancy + light heads" if args.aux else ""
+    heads = (", occupancy + light heads" if args.aux else "") + (f", {args.path_points}-point path head"
+                                                                 if args.path_points else "")
     print(f"torch {torch.__version__}, METDrive (variant metdrive{heads}), synthetic inputs, best of repeats")
     print("\nbatch-1 forward: eager (eval, inference_mode) and the agent's frozen TorchScript driver")
     for preset in ("lite", "paper"):
         for threads in (1, 2):
-            result = in_subprocess(preset, threads, 1, False, args.aux)
+            result = in_subprocess(preset, threads, 1, False, args.aux, args.path_points)
             eager_s, frozen_s = result["forward_s"], result["frozen_forward_s"]
             print(f"  {preset:5s} threads={threads}: eager {eager_s * 1e3:7.1f} ms = {1 / eager_s:6.1f}/s, "
                   f"frozen {frozen_s * 1e3:7.1f} ms = {1 / frozen_s:6.1f}/s  (x{eager_s / frozen_s:.2f})")
     print(f"\nlite training (batch {args.train_batch}, L1 + TG{' + auxiliary BCE' if args.aux else ''}, AdamW step)")
     for threads in (1, 2):
-        result = in_subprocess("lite", threads, args.train_batch, True, args.aux)
+        result = in_subprocess("lite", threads, args.train_batch, True, args.aux, args.path_points)
         step_s, forward_s = result["train_step_s"], result["forward_s"]
         print(f"  threads={threads}: {args.train_batch / step_s:6.1f} samples/s  step {step_s * 1e3:6.0f} ms, "
               f"forward alone {forward_s * 1e3:5.0f} ms  -> step / forward = {step_s / forward_s:4.2f}")

@@ -57,8 +57,9 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--aim-index", type=float, default=AgentSpec.aim_index, metavar="I",
                         help="the waypoint index a learned agent's steering aims at (default 0.5: TransFuser's "
                              "(wp0 + wp1) / 2; 1.0: wp1)")
-    parser.add_argument("--lidar-brake", action="store_true",
-                        help="a learned agent brakes for LiDAR returns at road-user height along its own waypoints")
+    parser.add_argument("--lidar-brake", action=argparse.BooleanOptionalAction, default=AgentSpec.lidar_brake,
+                        help="a learned agent brakes for LiDAR returns at road-user height along its own waypoints "
+                             "(default: on; it raised the shipped agent's held-out DS from 75.6 to 81.6)")
 
 
 def agent_spec(args: argparse.Namespace) -> AgentSpec:
@@ -168,7 +169,8 @@ def build_parser() -> argparse.ArgumentParser:
     pipeline.add_argument("--eventful-weight", type=float, default=0.0, metavar="W", help="as `train --eventful-weight`")
     pipeline.add_argument("--occupancy-weight", type=float, default=0.0, metavar="W", help="as `train --occupancy-weight`")
     pipeline.add_argument("--light-weight", type=float, default=0.0, metavar="W", help="as `train --light-weight`")
-    pipeline.add_argument("--path-points", type=int, default=0, metavar="N", help="as `train --path-points`")
+    pipeline.add_argument("--path-points", type=int, default=10, metavar="N",
+                          help="as `train --path-points` (default 10, the shipped recipe; 0: steer by the waypoints)")
     pipeline.add_argument("--history-dropout", type=float, default=0.0, metavar="P", help="as `train --history-dropout`")
     pipeline.add_argument("--viewpoint-shift", type=float, default=0.5, metavar="P",
                           help="as `train --viewpoint-shift` (default 0.5: the shipped recipe)")

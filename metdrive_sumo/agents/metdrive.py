@@ -15,7 +15,9 @@ Every policy step, from the snapshot alone:
    TransFuser++'s LiDAR safety box guarding the creep rule. An ensemble (more checkpoints trained
    on the same inputs, as TransFuser's leaderboard entries drove) averages its members' outputs;
 5. a checkpoint with auxiliary heads also predicts occupancy and a light hazard, and unless the
-   agent was made with ``safety=False`` the rules of :mod:`.safety` brake for them.
+   agent was made with ``safety=False`` the rules of :mod:`.safety` brake for them; without an
+   occupancy head, the LiDAR brake (``lidar_brake``, on by default) brakes for LiDAR returns at
+   road-user height in the corridor along the waypoints.
 
 A non-finite prediction brakes fully (the controller's rule); the agent counts it in
 ``non_finite_events`` and logs the first of each episode. It never raises for it.
@@ -119,7 +121,7 @@ class MetDriveAgent:
 
     def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0,
                  safety: bool = True, safety_config: SafetyConfig = SafetyConfig(),
-                 aim_index: float = ControllerConfig.aim_index, lidar_brake: bool = False,
+                 aim_index: float = ControllerConfig.aim_index, lidar_brake: bool = True,
                  ensemble: tuple[str | Path, ...] = ()) -> None:
         self.name = name
         self.checkpoint = Path(checkpoint)

@@ -29,7 +29,7 @@ class AgentSpec:
     checkpoint: Path | None = None  # a learned agent's weights (None: the shipped ones)
     safety: bool = True  # a learned agent brakes for what its auxiliary heads predict (agents.safety)
     aim_index: float = ControllerConfig.aim_index  # where a learned agent's steering aims (control.pid)
-    lidar_brake: bool = False  # a learned agent brakes for LiDAR returns along its waypoints (agents.safety)
+    lidar_brake: bool = True  # a learned agent brakes for LiDAR returns along its waypoints (agents.safety)
     ensemble: tuple[Path, ...] = ()  # more checkpoints whose outputs a learned agent averages with its own
 
 
