@@ -253,11 +253,14 @@ class EpisodeDataset(torch.utils.data.Dataset):
     ``history_controls``: "recorded" keeps the controls the recording applied; "controller" replaces them
     by TransFuser's controller following the recorded path (features.controller_controls), which is
     what a learned agent's history holds in the closed loop, with the controller's ``steer_gain``
-    (control.pid.ControllerConfig), steering along the path when the model has a path head. ``target_rule`` places the target points (world.route.with_target_rule).
+    (control.pid.ControllerConfig), steering along the path when the model has a path head.
+    ``target_rule`` places the target points (world.route.with_target_rule).
 
     Attributes: ``manifest`` (the cache's manifest.json), ``content_hash``, ``frames`` ((S,) global
     frame of each sample), ``starts`` ((E + 1,) first frame of each episode, then N), ``states``
-    ((N, 11), controls relabelled and smoothed if asked), ``history_stride`` and ``waypoint_stride`` (frames).
+    ((N, 11), controls relabelled and smoothed if asked), ``history_stride`` and ``waypoint_stride`` (frames),
+    ``arc_m`` ((N,) distance driven since the episode's first frame) and ``path_known`` ((N,) bool: the
+    frame's path label is known).
     """
 
     def __init__(self, folder: str | Path, history_len: int = 8, history_dt_s: float = 0.5,
