@@ -122,7 +122,7 @@ def test_a_path_head_agent_steers_along_its_predicted_path(tmp_path: Path) -> No
     agent = make_agent(AgentSpec("metdrive", write_checkpoint(tmp_path / "path.pt", num_path_points=10)))
     drive(agent, seconds=1.0)
     config, path = agent.controller_config, agent.last_outputs["path"][0].numpy()
-    speed_mps = agent._history[-1].speed_mps  # the last step's
+    speed_mps = float(agent.last_inputs["speed_mps"])  # the last step's
     lookahead_m = config.path_lookahead_m + config.path_lookahead_per_mps * speed_mps
     assert path.shape == (10, 2) and agent.non_finite_events == 0
     assert agent.last_result.control.steer == pytest.approx(pure_pursuit_steer(path, lookahead_m, config))

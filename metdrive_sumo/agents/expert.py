@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 import sumolib
 
+from metdrive_sumo.control.pid import pursuit_steer
 from metdrive_sumo.types import ActorKind, Command, Control, Route, Snapshot
 from metdrive_sumo.world.ego import EgoParams
 
@@ -86,10 +87,7 @@ class ExpertAgent:
         rear_x = ego.x_m - math.cos(ego.heading_rad) * p.rear_axle_to_centre_m
         rear_y = ego.y_m - math.sin(ego.heading_rad) * p.rear_axle_to_centre_m
         dx, dy = self.route.points_xy_m[index] - (rear_x, rear_y)
-        alpha = math.atan2(dy, dx) - ego.heading_rad
-        distance_m = max(math.hypot(dx, dy), 1.0)
-        steer_rad = math.atan2(2.0 * p.wheelbase_m * math.sin(alpha), distance_m)
-        return float(np.clip(steer_rad / p.max_steer_rad, -1.0, 1.0))
+        return pursuit_steer(math.atan2(dy, dx) - ego.heading_rad, math.hypot(dx, dy), p.wheelbase_m, p.max_steer_rad)
 
     def acceleration(self, snapshot: Snapshot) -> float:
         """Intelligent-driver-model acceleration: towards the speed cap ahead, behind every stop ahead."""

@@ -182,9 +182,14 @@ def pure_pursuit_steer(path_ego: np.ndarray, lookahead_m: float, config: Control
     arc_m = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(polyline, axis=0), axis=1))])
     aim_x = float(np.interp(lookahead_m, arc_m, polyline[:, 0])) + config.rear_axle_to_centre_m
     aim_y = float(np.interp(lookahead_m, arc_m, polyline[:, 1]))
-    alpha = math.atan2(aim_y, aim_x)
-    steer_rad = math.atan2(2.0 * config.wheelbase_m * math.sin(alpha), max(math.hypot(aim_x, aim_y), 1.0))
-    return min(max(steer_rad / config.max_steer_rad, -1.0), 1.0)
+    return pursuit_steer(math.atan2(aim_y, aim_x), math.hypot(aim_x, aim_y), config.wheelbase_m, config.max_steer_rad)
+
+
+def pursuit_steer(alpha_rad: float, distance_m: float, wheelbase_m: float, max_steer_rad: float) -> float:
+    """Pure pursuit's steer in [-1, 1] toward an aim point ``distance_m`` from the rear axle, ``alpha_rad``
+    off the heading (distances under 1 m count as 1 m); the expert's law as well as the path's."""
+    steer_rad = math.atan2(2.0 * wheelbase_m * math.sin(alpha_rad), max(distance_m, 1.0))
+    return min(max(steer_rad / max_steer_rad, -1.0), 1.0)
 
 
 def _point_at(points: np.ndarray, index: float) -> np.ndarray:

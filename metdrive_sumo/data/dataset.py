@@ -313,11 +313,9 @@ class EpisodeDataset(torch.utils.data.Dataset):
             return known
         perturbed_before = np.concatenate([[0], np.cumsum(perturbed)])
         for start, end in zip(self.starts[:-1].tolist(), self.starts[1:].tolist()):
-            arc_m = self.arc_m[start:end]
-            for row in range(end - start):
-                last = path_end_row(arc_m, row, self.num_path_points, self.path_spacing_m)
-                known[start + row] = (last < end - start
-                                      and perturbed_before[start + last] == perturbed_before[start + row])
+            rows = np.arange(end - start)
+            last = path_end_row(self.arc_m[start:end], rows, self.num_path_points, self.path_spacing_m)
+            known[start:end] = (last < end - start) & (perturbed_before[start + last] == perturbed_before[start + rows])
         return known
 
     def __len__(self) -> int:

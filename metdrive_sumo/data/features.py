@@ -168,9 +168,10 @@ def future_path(states: np.ndarray, current: int, count: int, spacing_m: float,
     return to_ego_frame(points, now[COLUMNS["x_m"]], now[COLUMNS["y_m"]], now[COLUMNS["heading_rad"]]).astype(np.float32)
 
 
-def path_end_row(arc_m: np.ndarray, current: int, count: int, spacing_m: float) -> int:
-    """The last row :func:`future_path` reads for row ``current`` (may be past the end when it has none)."""
-    return int(np.searchsorted(arc_m, arc_m[current] + count * spacing_m))
+def path_end_row(arc_m: np.ndarray, current: int | np.ndarray, count: int, spacing_m: float) -> int | np.ndarray:
+    """The last row :func:`future_path` reads for row ``current`` (or each of an array of rows); the
+    number of rows when the episode ends first."""
+    return np.searchsorted(arc_m, arc_m[current] + count * spacing_m)
 
 
 def next_target(route: Route, route_index: int) -> tuple[np.ndarray, int]:
