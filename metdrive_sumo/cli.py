@@ -147,13 +147,13 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--steer-gain", type=_positive_float, default=1.0, metavar="G",
                        help="TransFuser's controller multiplies its steer by G, in training's history and in the "
                             "closed loop (default 1; 2 gives the wheel angles of CARLA's 70° car its gains were tuned on, but "
-                            "drove far worse in session 20: results/lite-checkpoints)")
+                            "drove far worse: results/lite-checkpoints)")
     train.add_argument("--history-controls", choices=HISTORY_CONTROLS, default="controller",
                        help="the history's steer/throttle: TransFuser's controller on the recorded path, as in the "
                             "closed loop (default), or the recorded ones")
     train.add_argument("--target-rule", choices=TARGET_RULES, default="junctions-7.5m",
                        help="where the target points lie: at each junction's entry and exit, each handed on 7.5 m "
-                            "before it is reached (default; junctions: 4 m), or, as until session 6, past a turn's "
+                            "before it is reached (default; junctions: 4 m), or, as the first rule did, past a turn's "
                             "junction from 20 m before it (the agent then does the same)")
 
     pipeline = commands.add_parser("pipeline", help="collect + train + install: an empty folder to a checkpoint")

@@ -199,7 +199,7 @@ def test_lite_image_feature_keeps_the_grid_and_older_checkpoints_keep_the_global
     lite = build_model("lite")
     assert lite.config.image_pool_hw == (3, 10)  # the 96x320 image's stride-32 grid, whole
     assert lite.perception.image_projection.in_features == 64 * 3 * 10
-    before = {k: v for k, v in lite.config.to_dict().items() if k != "image_pool_hw"}  # a pre-session-15 config
+    before = {k: v for k, v in lite.config.to_dict().items() if k != "image_pool_hw"}  # a config from before image_pool_hw existed
     assert ModelConfig.from_dict(before).image_pool_hw == (1, 1)
     assert model_config("paper").image_pool_hw == (1, 1)  # TransFuser's global pool
     with pytest.raises(ValueError, match="image_pool_hw"):

@@ -13,7 +13,7 @@ y left, metres, ``waypoint_dt_s`` apart):
   were tuned on CARLA's lincoln.mkz2017, whose steer 1 turns the wheels 70°; our car's turns them 35°,
   so ``steer_gain`` 2 gives TransFuser's wheel angles (1, the default, gives half of them: even on
   perfect waypoints the car then leaves town02's turns up to 2.5 m wide). On learned waypoints gain 2
-  drove far worse, whether the checkpoint was trained at 1 or at 2 (results/lite-checkpoints, session 20).
+  drove far worse, whether the checkpoint was trained at 1 or at 2 (results/lite-checkpoints, the steer-gain-2 experiment).
   A checkpoint's input spec says which gain its history's steer was made with. The angle error is 0 when
   braking or standing (speed < 0.01 m/s) so the integral does not wind up. Our y is left and
   ``Control.steer`` positive is left, so the angle keeps its sign;

@@ -4,7 +4,7 @@
   96x320 image and 3x128x128 BEV (the lite sensor rig's camera and BEV with its target channel),
   fusion after the last 2 stages, d_model 64; the image map's whole 3x10 stride-32 grid feeds F_g
   (``image_pool_hw``): globally pooled, as TransFuser does, the lite model's plan took no lateral
-  cue from the camera at all (results/lite-checkpoints, session 15).
+  cue from the camera at all (results/lite-checkpoints, the 2026-12 grid-pooling experiment).
 - ``paper``: TransFuser's backbones, ResNet34 image / ResNet18 LiDAR (widths 64-512), 256x1024
   image (TransFuser++ camera) and 3x256x256 BEV (the paper sensor rig's), 4 fusion stages with 8
   transformer layers each (TransFuser's GPT), anchors 8x32 / 8x8, 512-d F_g, join MLP 256-128-64.

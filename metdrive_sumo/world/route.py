@@ -348,7 +348,7 @@ LEADERBOARD_HANDOVER_M = 7.5  # TransFuser's route planner hands a target on wit
 
 def with_target_rule(route: Route, rule: str) -> Route:
     """``route`` with its sparse targets placed by ``rule``: "junctions" (as planned: at each junction's
-    entry and exit, as CARLA's downsampled route) or "approaches" (sessions 1-6: at the command changes
+    entry and exit, as CARLA's downsampled route) or "approaches" (the project's first rule: at the command changes
     once each turn's command covers its ``APPROACH_M`` approach, so a turn's target moves past the
     junction that far before it; straight crossings keep theirs at the entry) or "junctions-7.5m" (the
     junction targets, each handed on ``LEADERBOARD_HANDOVER_M`` before it is reached instead of 4 m: a
