@@ -85,7 +85,7 @@ def main() -> None:
         out = args.out or scratch / "collect"
         jobs = random_route_jobs(args.collect_nets, args.collect_routes, args.route_length, "dense", args.seed)
         started_s = time.perf_counter()
-        episodes = collect(jobs, out, "lite", None, args.workers)
+        episodes = collect(jobs, out, preset="lite", workers=args.workers)
         wall_s = time.perf_counter() - started_s
         sim_s = sum(e.sim_s for e in episodes)
         size_mb = sum(e.path.stat().st_size for e in episodes) / 1e6

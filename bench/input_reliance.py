@@ -67,8 +67,10 @@ def main() -> None:
     model, config, extra = load_checkpoint(args.checkpoint)
     model.eval()
     spec = InputSpec.from_checkpoint_extra(extra, args.checkpoint)  # the inputs as the checkpoint was trained
-    data = open_training_data(args.data, config, spec.history_stride * spec.policy_dt_s, spec.control_smoothing_rows,
-                              spec.history_controls, spec.target_rule, spec.steer_gain)
+    data = open_training_data(args.data, config, history_dt_s=spec.history_stride * spec.policy_dt_s,
+                              control_smoothing_rows=spec.control_smoothing_rows,
+                              history_controls=spec.history_controls, target_rule=spec.target_rule,
+                              steer_gain=spec.steer_gain)
     held_out = set(extra["dataset"]["val_episodes"])
     rows = np.array([i for i, episode in enumerate(data.episodes) if episode in held_out])
     rng = np.random.default_rng(args.seed)

@@ -60,3 +60,62 @@ def test_bad_input_gives_one_error_line_and_no_results(tmp_path: Path, args: tup
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], done.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_train_pipeline_and_the_python_api_share_one_recipe_by_default() -> None:
+    import inspect
+
+    from metdrive_sumo.cli import build_parser
+    from metdrive_sumo.cli_options import train_recipe
+    from metdrive_sumo.data.dataset import EpisodeDataset
+    from metdrive_sumo.training.data import open_training_data
+    from metdrive_sumo.training.recipe import TrainRecipe
+    from metdrive_sumo.training.train import train_folder
+
+    parser = build_parser()
+    shipped = TrainRecipe()
+    assert train_recipe(parser.parse_args(["train", "--data", "d", "--out", "o"])) == shipped
+    assert train_recipe(parser.parse_args(["pipeline", "--out", "o"])) == shipped
+    assert inspect.signature(train_folder).parameters["recipe"].default == shipped
+    for api in (open_training_data, EpisodeDataset):
+        defaults = {name: p.default for name, p in inspect.signature(api).parameters.items()}
+        assert {name: defaults[name] for name in shipped.sample_options()} == shipped.sample_options(), api
+    assert (shipped.path_points, shipped.viewpoint_shift, shipped.history_controls, shipped.target_rule) == \
+           (10, 0.5, "controller", "junctions-7.5m")  # the shipped chain's (results/lite-checkpoints)
+    changed = train_recipe(parser.parse_args(["train", "--data", "d", "--out", "o", "--path-points", "0",
+                                              "--model", "transfuser", "--init", "a.pt", "--seed", "3"]))
+    assert changed == shipped.replace(path_points=0, variant="transfuser", init_from="a.pt", seed=3)
+
+
+def test_every_option_states_its_default_and_meaning(tmp_path: Path) -> None:
+    import argparse
+
+    from metdrive_sumo.cli import build_parser
+
+    def parsers(parser: argparse.ArgumentParser):
+        yield parser
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                for child in action.choices.values():
+                    yield from parsers(child)
+
+    undocumented = []
+    for parser in parsers(build_parser()):
+        for action in parser._actions:
+            if action.option_strings and not action.required and action.default != argparse.SUPPRESS:
+                shown = parser.formatter_class(parser.prog)._get_help_string(action)
+                if not action.help or "default" not in shown:
+                    undocumented.append(f"{parser.prog} {action.option_strings[0]}")
+    assert not undocumented
+    run_help = " ".join(cli("run", "--help", cwd=tmp_path).stdout.split())
+    for shown in ("--seed SEED seed of the route, the traffic and the agent (default: 0)",
+                  "--route-length M length of each random route in metres (default: 1000.0)",
+                  "(world.traffic) (default: dense)"):
+        assert shown in run_help
+
+
+def test_version_prints_the_package_version(tmp_path: Path) -> None:
+    from importlib.metadata import version
+
+    done = cli("--version", cwd=tmp_path)
+    assert done.returncode == 0 and done.stdout.strip() == f"metdrive-sumo {version('metdrive-sumo')}"

@@ -19,11 +19,12 @@ from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, model_config, save_checkpoint
 from metdrive_sumo.training.data import TrainingData, collate, eventful_frames, open_training_data, split_by_episode
 from metdrive_sumo.training.spec import INPUT_SPEC_KEY, InputSpec
-from metdrive_sumo.training.train import (TrainSettings, drop_history_controls, epoch_order, lr_factor, train,
-                                          train_folder)
+from metdrive_sumo.training.recipe import TrainRecipe
+from metdrive_sumo.training.train import drop_history_controls, epoch_order, lr_factor, train, train_folder
 
 JOBS = (RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="light"),  # 207 m, about 28 s
         RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="empty", route_id="1", index=1))
+SPEC = InputSpec()  # how the shadowed agent's checkpoint says its inputs were built; the samples are built alike
 SHADOWED_FRAMES = 60  # the learned agent acts beside the expert on the first 6 s of the first episode
 
 
@@ -52,7 +53,7 @@ def recorded(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[
     root = tmp_path_factory.mktemp("training")
     torch.manual_seed(0)
     model = build_model("lite")
-    save_checkpoint(root / "untrained.pt", model, model.config, {INPUT_SPEC_KEY: InputSpec().to_dict()})
+    save_checkpoint(root / "untrained.pt", model, model.config, {INPUT_SPEC_KEY: SPEC.to_dict()})
     shadow = ShadowedExpert(MetDriveAgent(root / "untrained.pt"))
     for job, agent in zip(JOBS, (shadow, ExpertAgent())):
         with Recorder(root / "episodes" / f"town02-{job.index:03d}.mcap", agent) as recorder:
@@ -62,7 +63,13 @@ def recorded(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[
 
 @pytest.fixture(scope="module")
 def data(recorded) -> TrainingData:
-    return open_training_data(recorded[0], model_config("lite"))
+    return open_training_data(recorded[0], model_config("lite"), history_controls=SPEC.history_controls,
+                              target_rule=SPEC.target_rule)
+
+
+def plain(**fields) -> TrainRecipe:
+    """A recipe for ``data``'s samples: no path head, no re-viewing, other fields as given."""
+    return TrainRecipe(**{"path_points": 0, "viewpoint_shift": 0.0, **fields})
 
 
 def tiny(data: TrainingData, per_episode: int) -> TrainingData:
@@ -103,7 +110,8 @@ def test_the_input_spec_carries_the_target_rule_and_older_checkpoints_read_as_th
 
 
 def test_history_controls_can_be_the_controllers_on_the_recorded_path(recorded, data) -> None:
-    relabelled = open_training_data(recorded[0], model_config("lite"), history_controls="controller")
+    relabelled = open_training_data(recorded[0], model_config("lite"), history_controls="controller",
+                                    target_rule=SPEC.target_rule)
     assert relabelled.inputs == InputSpec(history_controls="controller")
     recorded_states, states = data.samples.states, relabelled.samples.states
     pose = [COLUMNS[name] for name in ("time_s", "x_m", "y_m", "heading_rad", "speed_mps", "target_x_m", "target_y_m")]
@@ -125,7 +133,7 @@ def test_history_controls_can_be_the_controllers_on_the_recorded_path(recorded, 
 
 def test_the_steer_gain_makes_the_historys_steer_and_travels_in_the_input_spec(recorded) -> None:
     runs = {gain: open_training_data(recorded[0], model_config("lite"), history_controls="controller",
-                                     steer_gain=gain) for gain in (1.0, 2.0)}
+                                     target_rule=SPEC.target_rule, steer_gain=gain) for gain in (1.0, 2.0)}
     assert runs[2.0].inputs == InputSpec(history_controls="controller", steer_gain=2.0)
     steer = {gain: run.samples.states[run.samples.frames + 1, COLUMNS["steer"]] for gain, run in runs.items()}
     turning = np.abs(steer[1.0]) > 0.02
@@ -149,7 +157,7 @@ def test_history_dropout_zeroes_the_controls_of_a_seeded_share_of_samples(data) 
     assert had_controls.sum() > 60 and 0.3 < zeroed.sum() / had_controls.sum() < 0.7
     assert drop_history_controls(batch, 0.0) is batch
     with pytest.raises(ValueError, match="history_dropout must be in"):
-        TrainSettings(history_dropout=1.0)
+        TrainRecipe(history_dropout=1.0)
 
 
 def test_occupancy_labels_mark_the_recorded_actors(recorded, data) -> None:
@@ -188,7 +196,8 @@ def test_light_hazard_labels_mark_lights_to_stop_for_just_ahead(recorded, data) 
 
 
 def test_path_labels_lie_a_metre_apart_along_the_recorded_track(recorded) -> None:
-    paths = open_training_data(recorded[0], model_config("lite", num_path_points=8), history_controls="controller")
+    paths = open_training_data(recorded[0], model_config("lite", num_path_points=8), history_controls="controller",
+                               target_rule=SPEC.target_rule)
     samples = paths.samples
     labels = np.stack([samples[i]["path"].numpy() for i in range(0, len(samples), 10)])
     known = np.isfinite(labels).all(axis=(1, 2))
@@ -259,8 +268,8 @@ def test_learning_rate_warms_up_then_follows_a_cosine() -> None:
 def test_training_overfits_a_tiny_real_dataset(data, tmp_path) -> None:
     """4 frames, one full batch per epoch: the fit ends far better than any constant trajectory could."""
     small = tiny(data, per_episode=4)
-    settings = TrainSettings(epochs=24, batch_size=4, lr=2e-3, final_lr_fraction=1.0, val_fraction=0.5, seed=0,
-                             model_overrides={"dropout": 0.0})
+    settings = plain(epochs=24, batch_size=4, lr=2e-3, final_lr_fraction=1.0, val_fraction=0.5, seed=0,
+                     model_overrides={"dropout": 0.0})
     result = train(small, tmp_path, settings, threads=1, quiet=True)
     held_out = load_checkpoint(result.last_path)[2]["dataset"]["val_episodes"]
     waypoints = torch.stack([small.samples[i]["waypoints"] for i, e in enumerate(small.episodes) if e not in held_out])
@@ -272,7 +281,7 @@ def test_training_overfits_a_tiny_real_dataset(data, tmp_path) -> None:
 
 def test_checkpoints_carry_config_inputs_dataset_and_revision(data, tmp_path) -> None:
     small = tiny(data, per_episode=4)
-    result = train(small, tmp_path, TrainSettings(epochs=2, batch_size=4, val_fraction=0.5, variant="transfuser"),
+    result = train(small, tmp_path, plain(epochs=2, batch_size=4, val_fraction=0.5, variant="transfuser"),
                    threads=1, quiet=True)
     for path in (result.best_path, result.last_path):
         model, config, extra = load_checkpoint(path)
@@ -292,7 +301,7 @@ def test_checkpoints_carry_config_inputs_dataset_and_revision(data, tmp_path) ->
 
 def test_resume_continues_exactly_as_an_uninterrupted_run(data, tmp_path) -> None:
     small = tiny(data, per_episode=4)
-    settings = TrainSettings(epochs=2, batch_size=2, val_fraction=0.5, seed=5)
+    settings = plain(epochs=2, batch_size=2, val_fraction=0.5, seed=5)
     whole = train(small, tmp_path / "whole", settings, threads=1, quiet=True)
     train(small, tmp_path / "parts", settings, threads=1, stop_after=1, quiet=True)
     assert load_checkpoint(tmp_path / "parts" / "last.pt")[2]["epoch"] == 1
@@ -305,7 +314,7 @@ def test_resume_continues_exactly_as_an_uninterrupted_run(data, tmp_path) -> Non
     assert all(torch.equal(whole_weights[name], resumed_weights[name]) for name in whole_weights)
 
     with pytest.raises(CheckpointError, match="settings differ"):
-        train(small, tmp_path / "parts", TrainSettings(epochs=2, batch_size=2, val_fraction=0.5, seed=6),
+        train(small, tmp_path / "parts", plain(epochs=2, batch_size=2, val_fraction=0.5, seed=6),
               resume=True, threads=1, quiet=True)
     with pytest.raises(CheckpointError, match="not found"):
         train(small, tmp_path / "nothing", settings, resume=True, threads=1, quiet=True)
@@ -313,28 +322,28 @@ def test_resume_continues_exactly_as_an_uninterrupted_run(data, tmp_path) -> Non
 
 def test_fine_tuning_starts_from_the_given_weights(data, tmp_path) -> None:
     small = tiny(data, per_episode=4)
-    settings = TrainSettings(epochs=3, batch_size=4, lr=2e-3, val_fraction=0.5, seed=0)
+    settings = plain(epochs=3, batch_size=4, lr=2e-3, val_fraction=0.5, seed=0)
     first = train(small, tmp_path / "first", settings, threads=1, quiet=True)
-    tuned = train(small, tmp_path / "tuned", TrainSettings(epochs=1, batch_size=4, lr=1e-9, val_fraction=0.5,
-                                                           seed=0, init_from=str(first.last_path)),
+    tuned = train(small, tmp_path / "tuned", plain(epochs=1, batch_size=4, lr=1e-9, val_fraction=0.5,
+                                                   seed=0, init_from=str(first.last_path)),
                   threads=1, quiet=True)
     start, tuned_model = load_checkpoint(first.last_path)[0].state_dict(), load_checkpoint(tuned.last_path)[0]
     assert all(torch.allclose(start[name], value, atol=1e-6) for name, value in tuned_model.named_parameters())
     assert load_checkpoint(tuned.last_path)[2]["settings"]["init_from"] == str(first.last_path)
     with pytest.raises(CheckpointError, match="model config differs"):
-        train(small, tmp_path / "other", TrainSettings(epochs=1, batch_size=4, val_fraction=0.5, variant="transfuser",
-                                                       init_from=str(first.last_path)), threads=1, quiet=True)
+        train(small, tmp_path / "other", plain(epochs=1, batch_size=4, val_fraction=0.5, variant="transfuser",
+                                               init_from=str(first.last_path)), threads=1, quiet=True)
 
 
 def test_bad_training_input_is_a_clear_error(data, tmp_path) -> None:
     small = tiny(data, per_episode=4)
     with pytest.raises(ValueError, match="do not fill one batch"):
-        train(small, tmp_path, TrainSettings(batch_size=64, val_fraction=0.5), threads=1, quiet=True)
+        train(small, tmp_path, plain(batch_size=64, val_fraction=0.5), threads=1, quiet=True)
     paper = TrainingData(small.samples, small.episodes, small.manifest_hash, InputSpec(sensor_preset="paper"))
     with pytest.raises(ValueError, match="sensor preset 'paper'"):
-        train(paper, tmp_path, TrainSettings(val_fraction=0.5), threads=1, quiet=True)
+        train(paper, tmp_path, plain(val_fraction=0.5), threads=1, quiet=True)
     with pytest.raises(ValueError, match="unknown model preset"):
-        train(small, tmp_path, TrainSettings(preset="huge", val_fraction=0.5), threads=1, quiet=True)
+        train(small, tmp_path, plain(preset="huge", val_fraction=0.5), threads=1, quiet=True)
     with pytest.raises(ValueError, match="no .mcap episodes"):
         train_folder(tmp_path, tmp_path / "out", quiet=True)
 

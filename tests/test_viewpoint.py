@@ -9,7 +9,7 @@ import sumolib
 import torch
 
 from metdrive_sumo.sensors import RigConfig, SensorRig, TownGeometry
-from metdrive_sumo.training.train import TrainSettings
+from metdrive_sumo.training.recipe import TrainRecipe
 from metdrive_sumo.training.viewpoint import ViewpointShift, shift_viewpoints, to_pose_frame, view_from
 from metdrive_sumo.types import ActorKind, Actors, EgoState, Snapshot
 from metdrive_sumo.world.towns import resolve_net
@@ -98,4 +98,4 @@ def test_a_seeded_share_of_the_batch_is_shifted() -> None:
     assert torch.equal(first["image"][~changed], batch["image"][~changed])
     assert shift_viewpoints(batch, RIG, ViewpointShift()) is batch
     with pytest.raises(ValueError, match="viewpoint shift probability"):
-        TrainSettings(viewpoint_shift=1.5)
+        TrainRecipe(viewpoint_shift=1.5)

@@ -193,7 +193,7 @@ def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite", perturba
     return CollectedEpisode(path, recorder.frames, recorder.perturbed_frames, record.duration_game_s, record.status)
 
 
-def collect(jobs: list[RouteJob], out_dir: Path, preset: str = "lite", perturbation: PerturbationConfig | None = None,
+def collect(jobs: list[RouteJob], out_dir: Path, *, preset: str = "lite", perturbation: PerturbationConfig | None = None,
             workers: int = 2, on_episode: Callable[[RouteJob, CollectedEpisode], None] = lambda job, ep: None,
             takeover: TakeoverConfig | None = None) -> list[CollectedEpisode]:
     """Record every job into out_dir, `workers` processes at a time; episodes in job order."""

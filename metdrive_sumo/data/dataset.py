@@ -55,6 +55,7 @@ from metdrive_sumo.data.episode import EpisodeInfo, decode_jpeg_rgb, read_episod
 from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, controller_controls, future_path,
                                          future_waypoints, history_features, light_hazards, path_end_row,
                                          smooth_controls, target_point_ego, track_arc_m)
+from metdrive_sumo.training.recipe import TrainRecipe
 from metdrive_sumo.types import Route
 from metdrive_sumo.world.route import RouteError, route_through, with_target_rule
 from metdrive_sumo.world.sumo import read_net
@@ -114,7 +115,7 @@ def _cache_is_current(cache: Path, files: list[Path], target_rule: str) -> bool:
 
 
 def build_cache(folder: str | Path, force: bool = False, workers: int = 2,
-                target_rule: str = "junctions") -> dict[str, Any]:
+                target_rule: str = TrainRecipe.target_rule) -> dict[str, Any]:
     """Build (or reuse) the folder's cache and return its manifest; targets by ``target_rule``
     (world.route.with_target_rule; a cache of the other rule is rebuilt).
 
@@ -263,10 +264,12 @@ class EpisodeDataset(torch.utils.data.Dataset):
     frame's path label is known).
     """
 
-    def __init__(self, folder: str | Path, history_len: int = 8, history_dt_s: float = 0.5,
-                 num_waypoints: int = 4, waypoint_dt_s: float = 0.5, control_smoothing_rows: int = 1,
-                 history_controls: str = "recorded", target_rule: str = "junctions", steer_gain: float = 1.0,
-                 num_path_points: int = 0, path_spacing_m: float = 1.0) -> None:
+    def __init__(self, folder: str | Path, *, history_len: int = 8, history_dt_s: float = TrainRecipe.history_dt_s,
+                 num_waypoints: int = 4, waypoint_dt_s: float = 0.5,
+                 control_smoothing_rows: int = TrainRecipe.control_smoothing_rows,
+                 history_controls: str = TrainRecipe.history_controls, target_rule: str = TrainRecipe.target_rule,
+                 steer_gain: float = TrainRecipe.steer_gain, num_path_points: int = 0,
+                 path_spacing_m: float = 1.0) -> None:
         self.folder = Path(folder)
         self.manifest = build_cache(self.folder, target_rule=target_rule)
         self.cache = self.folder / CACHE_DIR

@@ -21,6 +21,7 @@ from torch.utils.data import Dataset
 from metdrive_sumo.data.features import COLUMNS
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfig
+from metdrive_sumo.training.recipe import TrainRecipe
 from metdrive_sumo.training.spec import InputSpec, sensor_preset_of
 
 SAMPLE_KEYS = ("image", "bev", "history", "target_point", "speed_mps", "waypoints", "occupancy", "light_hazard")
@@ -81,21 +82,26 @@ def collate(samples: list[dict]) -> dict[str, torch.Tensor]:
             for key in keys}
 
 
-def open_training_data(folder: str | Path, config: ModelConfig, history_dt_s: float = 0.5,
-                       control_smoothing_rows: int = 1, history_controls: str = "recorded",
-                       target_rule: str = "junctions", steer_gain: float = 1.0) -> TrainingData:
+def open_training_data(folder: str | Path, config: ModelConfig, *,
+                       history_dt_s: float = TrainRecipe.history_dt_s,
+                       control_smoothing_rows: int = TrainRecipe.control_smoothing_rows,
+                       history_controls: str = TrainRecipe.history_controls,
+                       target_rule: str = TrainRecipe.target_rule,
+                       steer_gain: float = TrainRecipe.steer_gain) -> TrainingData:
     """A folder of recorded episodes (data.dataset.EpisodeDataset) as training data for ``config``'s model.
 
     The history is ``config.history_len`` steps ``history_dt_s`` apart; the labels are the model's
-    ``num_waypoints`` waypoints ``waypoint_dt_s`` apart (and its ``num_path_points`` path points). Each sample's episode is its recording file.
-    ``control_smoothing_rows``, ``history_controls``, ``target_rule`` and ``steer_gain`` are as for
-    data.dataset.EpisodeDataset.
+    ``num_waypoints`` waypoints ``waypoint_dt_s`` apart (and its ``num_path_points`` path points).
+    Each sample's episode is its recording file. The other options are as for
+    data.dataset.EpisodeDataset, their defaults the recipe's (TrainRecipe.sample_options).
     """
     from metdrive_sumo.data.dataset import EpisodeDataset
 
-    dataset = EpisodeDataset(folder, config.history_len, history_dt_s, config.num_waypoints, config.waypoint_dt_s,
-                             control_smoothing_rows, history_controls, target_rule, steer_gain,
-                             config.num_path_points, config.path_spacing_m)
+    dataset = EpisodeDataset(folder, history_len=config.history_len, history_dt_s=history_dt_s,
+                             num_waypoints=config.num_waypoints, waypoint_dt_s=config.waypoint_dt_s,
+                             control_smoothing_rows=control_smoothing_rows, history_controls=history_controls,
+                             target_rule=target_rule, steer_gain=steer_gain, num_path_points=config.num_path_points,
+                             path_spacing_m=config.path_spacing_m)
     manifest = dataset.manifest
     rig = RigConfig(CameraConfig(**manifest["rig"]["camera"]), LidarConfig(**manifest["rig"]["lidar"]),
                     BevConfig(**manifest["rig"]["bev"]))

@@ -4,7 +4,7 @@ validation on held-out episodes.
 Every epoch writes ``last.pt`` (weights + optimizer + scheduler + metrics history: enough to
 resume), ``best.pt`` when the validation ADE improves, ``train_log.csv`` and ``loss_curve.png``
 into the output folder, all atomically. Checkpoints carry the model config, the dataset's input
-spec (sensor preset, history stride) and manifest hash, the settings and the code revision.
+spec (sensor preset, history stride) and manifest hash, the recipe (under ``settings``) and the code revision.
 
 Reproducibility: the weights are initialised from ``seed``; epoch e shuffles with, and reseeds
 torch's global generator (dropout, loader workers) from, ``(seed, e)``. The random state at an
@@ -14,13 +14,12 @@ the uninterrupted one (same thread count: parallel float sums may round differen
 
 from __future__ import annotations
 
-import dataclasses
 import functools
 import math
 import os
 import subprocess
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -35,63 +34,15 @@ from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint, sav
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.model.losses import temporal_guidance_loss, waypoint_l1_loss
 from metdrive_sumo.model.metdrive import METDrive
-from metdrive_sumo.model.presets import model_config
 from metdrive_sumo.sensors import RigConfig
 from metdrive_sumo.training.data import TrainingData, collate, open_training_data, split_by_episode
+from metdrive_sumo.training.recipe import TrainRecipe
 from metdrive_sumo.training.report import write_log_csv, write_loss_curve
 from metdrive_sumo.training.spec import INPUT_SPEC_KEY
-from metdrive_sumo.training.viewpoint import ViewpointShift, shift_viewpoints
+from metdrive_sumo.training.viewpoint import shift_viewpoints
 
 LAST, BEST, LOG_CSV, LOSS_PNG = "last.pt", "best.pt", "train_log.csv", "loss_curve.png"
 PLOT_EVERY_S = 30.0  # the loss curve (about 0.3 s to draw) is redrawn at most this often, and after the last epoch
-
-
-@dataclass(frozen=True)
-class TrainSettings:
-    """Everything that decides the trained weights (threads and loader workers do not)."""
-
-    preset: str = "lite"
-    variant: str = "metdrive"
-    epochs: int = 10
-    batch_size: int = 32
-    lr: float = 3e-4
-    weight_decay: float = 0.01
-    warmup_fraction: float = 0.02  # of all steps, the learning rate rising linearly to lr
-    final_lr_fraction: float = 0.05  # the cosine schedule ends at lr * this
-    grad_clip_norm: float = 5.0
-    val_fraction: float = 0.1  # share of the episodes held out
-    seed: int = 0
-    model_overrides: dict[str, Any] = field(default_factory=dict)  # ModelConfig fields
-    init_from: str = ""  # a checkpoint whose weights start the run (fine-tuning); "" starts fresh
-    eventful_weight: float = 0.0  # extra sampling weight of eventful samples (data.eventful); 0: a plain shuffle
-    history_dropout: float = 0.0  # share of training samples whose history controls are zeroed (drop_history_controls)
-    viewpoint_shift: float = 0.0  # share of training samples re-viewed from a pose beside the recorded one (viewpoint)
-    viewpoint_lateral_m: float = 1.0
-    viewpoint_yaw_deg: float = 5.0
-    viewpoint_rejoin_m: float = 10.0
-
-    def __post_init__(self) -> None:
-        _ = self.viewpoint  # ViewpointShift validates its fields
-        if self.eventful_weight < 0:
-            raise ValueError(f"eventful_weight must be >= 0, got {self.eventful_weight}")
-        if not 0 <= self.history_dropout < 1:
-            raise ValueError(f"history_dropout must be in [0, 1), got {self.history_dropout}")
-        if self.epochs < 1 or self.batch_size < 2:
-            raise ValueError(f"need epochs >= 1 and batch_size >= 2, got {self.epochs} and {self.batch_size}")
-        if not (self.lr > 0 and self.weight_decay >= 0 and self.grad_clip_norm > 0
-                and 0 <= self.final_lr_fraction <= 1 and 0 <= self.warmup_fraction < 1):
-            raise ValueError("need lr > 0, weight_decay >= 0, grad_clip_norm > 0, final_lr_fraction in [0, 1] "
-                             "and warmup_fraction in [0, 1)")
-
-    @property
-    def viewpoint(self) -> ViewpointShift:
-        return ViewpointShift(self.viewpoint_shift, self.viewpoint_lateral_m, self.viewpoint_yaw_deg,
-                              self.viewpoint_rejoin_m)
-
-    def to_dict(self) -> dict[str, Any]:
-        values = dataclasses.asdict(self)
-        values["model_overrides"] = {k: list(v) if isinstance(v, tuple) else v for k, v in self.model_overrides.items()}
-        return values
 
 
 @dataclass(frozen=True)
@@ -101,7 +52,7 @@ class TrainResult:
     history: list[dict[str, float]]  # one row of metrics per epoch (see report.LOG_COLUMNS)
 
 
-def train(data: TrainingData, out_dir: str | Path, settings: TrainSettings = TrainSettings(), resume: bool = False,
+def train(data: TrainingData, out_dir: str | Path, recipe: TrainRecipe = TrainRecipe(), resume: bool = False,
           threads: int | None = None, workers: int = 0, stop_after: int | None = None,
           quiet: bool = False) -> TrainResult:
     """Train a fresh model (or resume ``out_dir/last.pt``) on ``data``.
@@ -113,51 +64,43 @@ def train(data: TrainingData, out_dir: str | Path, settings: TrainSettings = Tra
     threads_before = torch.get_num_threads()
     torch.set_num_threads(threads or os.cpu_count() or 1)
     try:
-        return _train(data, out_dir, settings, resume, workers, stop_after, Console(quiet=quiet), quiet)
+        return _train(data, out_dir, recipe, resume, workers, stop_after, Console(quiet=quiet), quiet)
     finally:
         torch.set_num_threads(threads_before)
 
 
-def train_folder(data_dir: str | Path, out_dir: str | Path, settings: TrainSettings = TrainSettings(),
-                 history_dt_s: float = 0.5, control_smoothing_rows: int = 1, history_controls: str = "recorded",
-                 target_rule: str = "junctions", steer_gain: float = 1.0, **options: Any) -> TrainResult:
-    """``metdrive-sumo train``: the recorded episodes in ``data_dir`` -> checkpoints in ``out_dir``.
-
-    The history is sampled every ``history_dt_s`` with controls averaged over
-    ``control_smoothing_rows`` policy steps, taken from ``history_controls``; the targets are placed
-    by ``target_rule``, and the controller's ``steer_gain`` makes the history's steer (all saved in the
-    checkpoint's input spec; see data.dataset.EpisodeDataset);
-    ``options`` go to :func:`train` (resume, threads, workers, stop_after, quiet).
-    """
-    config = model_config(settings.preset, settings.variant, **settings.model_overrides)
-    data = open_training_data(data_dir, config, history_dt_s, control_smoothing_rows, history_controls, target_rule,
-                              steer_gain)
-    return train(data, out_dir, settings, **options)
+def train_folder(data_dir: str | Path, out_dir: str | Path, recipe: TrainRecipe = TrainRecipe(),
+                 **options: Any) -> TrainResult:
+    """``metdrive-sumo train``: the recorded episodes in ``data_dir`` -> checkpoints in ``out_dir``,
+    samples built as ``recipe`` says (open_training_data); ``options`` go to :func:`train` (resume,
+    threads, workers, stop_after, quiet)."""
+    data = open_training_data(data_dir, recipe.model_config(), **recipe.sample_options())
+    return train(data, out_dir, recipe, **options)
 
 
-def _train(data: TrainingData, out_dir: Path, settings: TrainSettings, resume: bool, workers: int,
+def _train(data: TrainingData, out_dir: Path, recipe: TrainRecipe, resume: bool, workers: int,
            stop_after: int | None, console: Console, quiet: bool) -> TrainResult:
-    config = model_config(settings.preset, settings.variant, **settings.model_overrides)
+    config = recipe.model_config()
     rig = data.inputs.rig_config(config)  # the dataset's sensors must fit the model's inputs
-    train_indices, val_indices = split_by_episode(data.episodes, settings.val_fraction, settings.seed)
-    steps_per_epoch = len(train_indices) // settings.batch_size
+    train_indices, val_indices = split_by_episode(data.episodes, recipe.val_fraction, recipe.seed)
+    steps_per_epoch = len(train_indices) // recipe.batch_size
     if steps_per_epoch == 0:
-        raise ValueError(f"{len(train_indices)} training samples do not fill one batch of {settings.batch_size}")
-    model, optimizer, scheduler = _fresh_run(config, settings, steps_per_epoch)
+        raise ValueError(f"{len(train_indices)} training samples do not fill one batch of {recipe.batch_size}")
+    model, optimizer, scheduler = _fresh_run(config, recipe, steps_per_epoch)
     provenance = {
         INPUT_SPEC_KEY: data.inputs.to_dict(),
         "dataset": {"manifest_hash": data.manifest_hash, "train_samples": len(train_indices),
                     "val_samples": len(val_indices), "val_episodes": sorted({data.episodes[i] for i in val_indices})},
-        "settings": settings.to_dict(),
+        "settings": recipe.to_dict(),
         "code_revision": code_revision(),
     }
     history = _restore(out_dir / LAST, model, optimizer, scheduler, provenance) if resume else []
-    end_epoch = settings.epochs if stop_after is None else min(settings.epochs, len(history) + stop_after)
-    val_loader = DataLoader(Subset(data.samples, val_indices.tolist()), batch_size=settings.batch_size,
+    end_epoch = recipe.epochs if stop_after is None else min(recipe.epochs, len(history) + stop_after)
+    val_loader = DataLoader(Subset(data.samples, val_indices.tolist()), batch_size=recipe.batch_size,
                             num_workers=workers, collate_fn=collate)
-    console.print(f"{settings.variant} ({settings.preset}): {sum(p.numel() for p in model.parameters()):,} "
+    console.print(f"{recipe.variant} ({recipe.preset}): {sum(p.numel() for p in model.parameters()):,} "
                   f"parameters, {len(train_indices)} training / {len(val_indices)} validation samples, "
-                  f"epochs {len(history) + 1}-{end_epoch} of {settings.epochs}, "
+                  f"epochs {len(history) + 1}-{end_epoch} of {recipe.epochs}, "
                   f"{torch.get_num_threads()} threads")
     progress = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("{task.fields[status]}"), TimeElapsedColumn(), TimeRemainingColumn(),
@@ -168,23 +111,23 @@ def _train(data: TrainingData, out_dir: Path, settings: TrainSettings, resume: b
                                  completed=len(history) * steps_per_epoch, status="")
         for epoch in range(len(history), end_epoch):
             started_s = time.perf_counter()
-            seed = epoch_seed(settings.seed, epoch)
+            seed = epoch_seed(recipe.seed, epoch)
             torch.manual_seed(seed)
-            order = epoch_order(train_indices, data.eventful, settings.eventful_weight, seed)
-            train_loader = DataLoader(Subset(data.samples, order.tolist()), batch_size=settings.batch_size,
+            order = epoch_order(train_indices, data.eventful, recipe.eventful_weight, seed)
+            train_loader = DataLoader(Subset(data.samples, order.tolist()), batch_size=recipe.batch_size,
                                       num_workers=workers, collate_fn=collate, drop_last=True)
             lr = scheduler.get_last_lr()[0]
-            metrics = _train_epoch(model, train_loader, optimizer, scheduler, settings, rig,
+            metrics = _train_epoch(model, train_loader, optimizer, scheduler, recipe, rig,
                                    lambda status: progress.update(task, advance=1, status=status))
             train_s = time.perf_counter() - started_s
             metrics |= evaluate(model, val_loader)
             row = {"epoch": epoch + 1, "lr": lr, **metrics,
-                   "train_samples_per_s": steps_per_epoch * settings.batch_size / train_s,
+                   "train_samples_per_s": steps_per_epoch * recipe.batch_size / train_s,
                    "epoch_s": time.perf_counter() - started_s}
             history.append(row)
             _save_epoch(out_dir, model, optimizer, scheduler, history, provenance)
             if epoch + 1 == end_epoch or time.perf_counter() - plotted_s >= PLOT_EVERY_S:
-                write_loss_curve(out_dir / LOSS_PNG, history, f"{settings.variant} ({settings.preset})")
+                write_loss_curve(out_dir / LOSS_PNG, history, f"{recipe.variant} ({recipe.preset})")
                 plotted_s = time.perf_counter()
             progress.console.print(f"epoch {row['epoch']:3d}  train L1 {row['train_l1']:.3f}  TG {row['train_tg']:.3f}"
                                    f"  val L1 {row['val_l1']:.3f}  ADE {row['val_ade_m']:.2f} m  FDE "
@@ -192,20 +135,20 @@ def _train(data: TrainingData, out_dir: Path, settings: TrainSettings, resume: b
     return TrainResult(out_dir / BEST, out_dir / LAST, history)
 
 
-def _fresh_run(config: ModelConfig, settings: TrainSettings, steps_per_epoch: int) -> tuple[
+def _fresh_run(config: ModelConfig, recipe: TrainRecipe, steps_per_epoch: int) -> tuple[
         METDrive, torch.optim.Optimizer, torch.optim.lr_scheduler.LRScheduler]:
     """The seeded initial model, its AdamW optimizer and the per-step learning-rate schedule."""
-    torch.manual_seed(settings.seed)
+    torch.manual_seed(recipe.seed)
     model = METDrive(config)
-    if settings.init_from:
-        start, start_config, _ = load_checkpoint(settings.init_from)
+    if recipe.init_from:
+        start, start_config, _ = load_checkpoint(recipe.init_from)
         if start_config != config:
-            raise CheckpointError(f"cannot start from {settings.init_from}: its model config differs from these settings")
+            raise CheckpointError(f"cannot start from {recipe.init_from}: its model config differs from these settings")
         model.load_state_dict(start.state_dict())
-    optimizer = torch.optim.AdamW(model.parameters(), lr=settings.lr, weight_decay=settings.weight_decay)
-    total_steps = settings.epochs * steps_per_epoch
-    schedule = functools.partial(lr_factor, total_steps=total_steps, final_fraction=settings.final_lr_fraction,
-                                 warmup_steps=round(settings.warmup_fraction * total_steps))
+    optimizer = torch.optim.AdamW(model.parameters(), lr=recipe.lr, weight_decay=recipe.weight_decay)
+    total_steps = recipe.epochs * steps_per_epoch
+    schedule = functools.partial(lr_factor, total_steps=total_steps, final_fraction=recipe.final_lr_fraction,
+                                 warmup_steps=round(recipe.warmup_fraction * total_steps))
     return model, optimizer, torch.optim.lr_scheduler.LambdaLR(optimizer, schedule)
 
 
@@ -252,19 +195,19 @@ def drop_history_controls(batch: dict[str, torch.Tensor], probability: float) ->
 
 
 def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Optimizer,
-                 scheduler: torch.optim.lr_scheduler.LRScheduler, settings: TrainSettings, rig: RigConfig,
+                 scheduler: torch.optim.lr_scheduler.LRScheduler, recipe: TrainRecipe, rig: RigConfig,
                  on_step: Any) -> dict[str, float]:
     model.train()
     sums, count = {"train_loss": 0.0, "train_l1": 0.0, "train_tg": 0.0, "train_occupancy": 0.0, "train_light": 0.0,
                    "train_path": 0.0}, 0
     for step, batch in enumerate(loader):
-        batch = shift_viewpoints(batch, rig, settings.viewpoint)
-        losses = model.loss(drop_history_controls(batch, settings.history_dropout))
+        batch = shift_viewpoints(batch, rig, recipe.viewpoint)
+        losses = model.loss(drop_history_controls(batch, recipe.history_dropout))
         if not torch.isfinite(losses["loss"]):
             raise ValueError(f"training loss became {losses['loss'].item()} at step {step} of the epoch: lower the lr")
         optimizer.zero_grad(set_to_none=True)
         losses["loss"].backward()
-        torch.nn.utils.clip_grad_norm_(model.parameters(), settings.grad_clip_norm)
+        torch.nn.utils.clip_grad_norm_(model.parameters(), recipe.grad_clip_norm)
         optimizer.step()
         scheduler.step()
         size = len(batch["waypoints"])

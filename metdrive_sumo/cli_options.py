@@ -1,0 +1,134 @@
+"""The building blocks of `metdrive-sumo`'s parsers: the parser and help format, and the option groups
+several subcommands share (who drives, random route sets, the training recipe)."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from pathlib import Path
+from typing import Callable, NoReturn
+
+from metdrive_sumo.agents.registry import AGENTS, DEFAULT_AGENT, AgentSpec
+from metdrive_sumo.data.features import HISTORY_CONTROLS
+from metdrive_sumo.model.config import VARIANTS
+from metdrive_sumo.model.presets import PRESETS
+from metdrive_sumo.training.recipe import TrainRecipe
+from metdrive_sumo.world.route import TARGET_RULES
+from metdrive_sumo.world.traffic import DENSITIES
+
+
+class UsageError(ValueError):
+    """A bad command line."""
+
+
+class CliParser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(f"{self.prog}: {message}")
+
+
+class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Every option's help ends with its default, unless the help already states it; flags read on/off."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        help_text = action.help or ""
+        if "default" in help_text or action.default in (None, "", [], argparse.SUPPRESS):
+            return help_text
+        if isinstance(action.default, bool):
+            return f"{help_text} (default: {'on' if action.default else 'off'})"
+        return super()._get_help_string(action)
+
+
+def positive_float(text: str) -> float:
+    value = float(text)
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be positive, got {text}")
+    return value
+
+
+def add_agent_options(parser: argparse.ArgumentParser) -> None:
+    """Who drives (`run`, `eval` and the bench tools): the options an AgentSpec is made of."""
+    parser.add_argument("--agent", default=DEFAULT_AGENT, choices=AGENTS,
+                        help="who drives (default: METDrive with the shipped checkpoint)")
+    parser.add_argument("--checkpoint", type=Path, help="weights of a learned agent (default: the shipped one)")
+    parser.add_argument("--ensemble", nargs="+", type=Path, default=[], metavar="PT",
+                        help="a learned agent averages its waypoints and head outputs with these checkpoints' "
+                             "(trained on the same inputs; default: none)")
+    parser.add_argument("--no-safety", dest="safety", action="store_false",
+                        help="a learned agent ignores what its auxiliary heads predict (default: it brakes for them)")
+    parser.add_argument("--aim-index", type=float, default=AgentSpec.aim_index, metavar="I",
+                        help="the waypoint index a learned agent's steering aims at (default 0.5: TransFuser's "
+                             "(wp0 + wp1) / 2; 1.0: wp1)")
+    parser.add_argument("--lidar-brake", action=argparse.BooleanOptionalAction, default=AgentSpec.lidar_brake,
+                        help="a learned agent brakes for LiDAR returns at road-user height along its own waypoints "
+                             "(default: on; it raised the shipped agent's held-out DS from 75.6 to 81.6)")
+
+
+def agent_spec(args: argparse.Namespace) -> AgentSpec:
+    return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index, args.lidar_brake, tuple(args.ensemble))
+
+
+def add_traffic_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--route-length", type=positive_float, default=1000.0, metavar="M",
+                        help="length of each random route in metres")
+    parser.add_argument("--traffic", choices=DENSITIES, default="dense",
+                        help="vehicles and pedestrians per lane-km of the town (world.traffic)")
+
+
+def add_route_set_options(parser: argparse.ArgumentParser, routes_help: str, routes: int = 10) -> None:
+    """Seeded random routes on some nets, run in parallel worker processes (`eval`, `collect`, `pipeline`)."""
+    parser.add_argument("--routes", type=int, default=routes, help=routes_help)
+    add_traffic_options(parser)
+    parser.add_argument("--seed", type=int, default=0, help="route i of a net uses seed S+i")
+    parser.add_argument("--workers", type=int, default=2, help="parallel simulation processes")
+
+
+def add_recipe_options(parser: argparse.ArgumentParser) -> None:
+    """The options of training.recipe.TrainRecipe (`train`, `pipeline`), each defaulting to its field."""
+    group = parser.add_argument_group("training recipe (defaults: the shipped chain's, training.recipe.TrainRecipe)")
+
+    def option(flag: str, field: str, help_text: str, **kwargs: object) -> None:
+        group.add_argument(flag, dest=field, default=getattr(TrainRecipe, field), help=help_text, **kwargs)
+
+    option("--preset", "preset", "model size (model.presets); the episodes' sensor rig must fit it", choices=PRESETS)
+    option("--model", "variant", "METDrive, a baseline or an ablation", choices=VARIANTS)
+    option("--epochs", "epochs", "passes over the training samples", type=int)
+    option("--batch-size", "batch_size", "samples per optimizer step", type=int)
+    option("--lr", "lr", "peak learning rate (AdamW; linear warm-up, then cosine)", type=positive_float)
+    option("--val-fraction", "val_fraction", "share of the episodes held out for validation", type=float)
+    option("--eventful-weight", "eventful_weight", "draw samples that slow down, start off or turn with weight 1 + W "
+           "(0: a plain shuffle)", type=float, metavar="W")
+    option("--occupancy-weight", "occupancy_weight", "train an auxiliary BEV occupancy head on the LiDAR branch with "
+           "this loss weight (TransFuser's auxiliary task; 0: no head)", type=float, metavar="W")
+    option("--light-weight", "light_weight", "train an auxiliary head telling a light to stop for ahead, with this "
+           "loss weight (0: no head)", type=float, metavar="W")
+    option("--path-points", "path_points", "train a path head predicting N points 1 m apart along the way ahead, and "
+           "steer along them (TransFuser++'s path checkpoints; 0: no head, steer by the waypoints)", type=int,
+           metavar="N")
+    option("--history-dropout", "history_dropout", "zero the history's steer and throttle in this share of the "
+           "training samples (against copying past controls)", type=float, metavar="P")
+    option("--viewpoint-shift", "viewpoint_shift", "re-view this share of the training samples from a pose beside "
+           "the recorded one, with labels that steer back (against drifting off the lane)", type=float, metavar="P")
+    option("--viewpoint-lateral-m", "viewpoint_lateral_m", "the shifted poses lie up to this far left or right",
+           type=float, metavar="M")
+    option("--viewpoint-yaw-deg", "viewpoint_yaw_deg", "and are turned by up to this much", type=float, metavar="DEG")
+    option("--steer-gain", "steer_gain", "TransFuser's controller multiplies its steer by G, in training's history "
+           "and in the closed loop (2 gives the wheel angles of CARLA's 70° car its gains were tuned on, but drove "
+           "far worse: results/lite-checkpoints)", type=positive_float, metavar="G")
+    option("--history-controls", "history_controls", "the history's steer/throttle: TransFuser's controller on the "
+           "recorded path, as in the closed loop, or the recorded ones", choices=HISTORY_CONTROLS)
+    option("--target-rule", "target_rule", "where the target points lie: at each junction's entry and exit, each "
+           "handed on 7.5 m (junctions: 4 m) before it is reached, or, as the first rule did, past a turn's junction "
+           "from 20 m before it (the agent then does the same)", choices=TARGET_RULES)
+
+
+def train_recipe(args: argparse.Namespace) -> TrainRecipe:
+    """The recipe a `train` or `pipeline` command line asks for (its recipe options and --seed)."""
+    return TrainRecipe(**{field.name: getattr(args, field.name) for field in dataclasses.fields(TrainRecipe)
+                          if hasattr(args, field.name)})
+
+
+def add_command(commands: argparse._SubParsersAction, name: str, help_text: str,
+             handler: Callable[[argparse.Namespace], None]) -> argparse.ArgumentParser:
+    parser = commands.add_parser(name, help=help_text, description=help_text, formatter_class=HelpFormatter)
+    parser.set_defaults(handler=handler)
+    return parser
