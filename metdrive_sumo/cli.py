@@ -6,6 +6,7 @@ options and names its handler; the option groups several subcommands share live 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from contextlib import nullcontext
 from importlib.metadata import version
@@ -17,7 +18,8 @@ from rich.table import Table
 
 from metdrive_sumo.cli_options import (CliParser, HelpFormatter, UsageError, add_agent_options, add_command,
                                        add_recipe_options, add_route_set_options, add_traffic_options, agent_spec,
-                                       positive_float, train_recipe)
+                                       positive_float, positive_int, train_recipe)
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS
@@ -95,7 +97,7 @@ def _add_pipeline_parser(commands: argparse._SubParsersAction) -> None:
     pipeline.add_argument("--seed", type=int, default=TrainRecipe.seed,
                           help="seed of the first collection's routes and of training; DAgger round r collects "
                                f"from seed S + {DAGGER_SEED_STRIDE} r")
-    pipeline.add_argument("--workers", type=int, default=2, help="collect processes")
+    pipeline.add_argument("--workers", type=positive_int, default=2, help="collect processes")
     pipeline.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
     add_recipe_options(pipeline)
     pipeline.add_argument("--dagger-rounds", type=int, default=1,
@@ -346,11 +348,36 @@ def _pipeline(args: argparse.Namespace) -> None:
         console.print(f"installed: {args.install}")
 
 
+def _names_a_user_path(error: OSError, args: argparse.Namespace | None) -> bool:
+    """The OS error concerns a path of the command line, or a file inside a folder it names."""
+    named = [Path(value).absolute() for value in _path_arguments(args)]
+    for filename in (error.filename, error.filename2):
+        if isinstance(filename, (str, bytes, Path)):
+            path = Path(os.fsdecode(filename)).absolute()
+            if any(path == folder or folder in path.parents for folder in named):
+                return True
+    return False
+
+
+def _path_arguments(args: argparse.Namespace | None) -> list[Path]:
+    values = list(vars(args).values()) if args is not None else []
+    return [item for value in values for item in (value if isinstance(value, list) else [value])
+            if isinstance(item, Path)]
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run one command line; a UserError, or an OS error on a path it names, is one `error:` line and exit 2.
+    Anything else is a bug and shows its traceback."""
+    args = None
     try:
         args = build_parser().parse_args(argv)
         args.handler(args)
-    except (ValueError, OSError) as error:
+    except UserError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    except OSError as error:
+        if not _names_a_user_path(error, args):
+            raise
         print(f"error: {error}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

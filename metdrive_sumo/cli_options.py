@@ -10,6 +10,7 @@ from typing import Callable, NoReturn
 
 from metdrive_sumo.agents.registry import AGENTS, DEFAULT_AGENT, AgentSpec
 from metdrive_sumo.data.features import HISTORY_CONTROLS
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.model.config import VARIANTS
 from metdrive_sumo.model.presets import PRESETS
 from metdrive_sumo.training.recipe import TrainRecipe
@@ -17,7 +18,7 @@ from metdrive_sumo.world.route import TARGET_RULES
 from metdrive_sumo.world.traffic import DENSITIES
 
 
-class UsageError(ValueError):
+class UsageError(UserError):
     """A bad command line."""
 
 
@@ -42,6 +43,13 @@ def positive_float(text: str) -> float:
     value = float(text)
     if not value > 0:
         raise argparse.ArgumentTypeError(f"must be positive, got {text}")
+    return value
+
+
+def positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {text}")
     return value
 
 
@@ -79,7 +87,7 @@ def add_route_set_options(parser: argparse.ArgumentParser, routes_help: str, rou
     parser.add_argument("--routes", type=int, default=routes, help=routes_help)
     add_traffic_options(parser)
     parser.add_argument("--seed", type=int, default=0, help="route i of a net uses seed S+i")
-    parser.add_argument("--workers", type=int, default=2, help="parallel simulation processes")
+    parser.add_argument("--workers", type=positive_int, default=2, help="parallel simulation processes")
 
 
 def add_recipe_options(parser: argparse.ArgumentParser) -> None:

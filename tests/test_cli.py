@@ -119,3 +119,31 @@ def test_version_prints_the_package_version(tmp_path: Path) -> None:
 
     done = cli("--version", cwd=tmp_path)
     assert done.returncode == 0 and done.stdout.strip() == f"metdrive-sumo {version('metdrive-sumo')}"
+
+
+@pytest.mark.parametrize("args, message", [
+    (("train", "--data", ".", "--out", "o", "--path-points", "1"), "num_path_points"),  # a config value
+    (("eval", "--nets", "town02", "--workers", "0"), "--workers: must be >= 1"),
+    (("render", "missing.mcap", "--out", "o.mp4"), "missing.mcap"),  # an OS error on a path the user named
+])
+def test_other_commands_report_bad_input_in_one_line(tmp_path: Path, args: tuple[str, ...], message: str) -> None:
+    done = cli(*args, cwd=tmp_path)
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode == 2 and len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], \
+        done.stderr
+    assert not (tmp_path / "o").exists() and not (tmp_path / "o.mp4").exists()
+
+
+@pytest.mark.parametrize("internal", [ValueError("an array of the wrong shape"),
+                                      OSError(2, "No such file or directory", "/nowhere/the/user/named")])
+def test_an_internal_error_is_not_reported_as_the_users_mistake(monkeypatch, capsys, internal: Exception) -> None:
+    from metdrive_sumo import cli as command_line
+    from metdrive_sumo.world import towns
+
+    def broken(name: str) -> None:
+        raise internal
+
+    monkeypatch.setattr(towns, "town_info", broken)
+    with pytest.raises(type(internal)):
+        command_line.main(["nets", "list"])
+    assert "error:" not in capsys.readouterr().err

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from metdrive_sumo.agents.base import Agent
 from metdrive_sumo.control.pid import ControllerConfig
+from metdrive_sumo.errors import UserError
 
 CHECKPOINT_DIR = Path(__file__).resolve().parents[2] / "checkpoints"
 DEFAULT_CHECKPOINTS = {"metdrive": "metdrive-lite.pt", "transfuser": "transfuser-lite.pt"}  # learned agents
@@ -17,7 +18,7 @@ DEFAULT_AGENT = "metdrive"  # with its shipped checkpoint
 def default_checkpoint(name: str) -> Path:
     """The shipped checkpoint of a learned agent."""
     if name not in DEFAULT_CHECKPOINTS:
-        raise ValueError(f"agent {name!r} has no checkpoint (learned agents: {', '.join(DEFAULT_CHECKPOINTS)})")
+        raise UserError(f"agent {name!r} has no checkpoint (learned agents: {', '.join(DEFAULT_CHECKPOINTS)})")
     return CHECKPOINT_DIR / DEFAULT_CHECKPOINTS[name]
 
 
@@ -40,7 +41,7 @@ def make_agent(spec: AgentSpec) -> Agent:
     """
     if spec.name == "expert":
         if spec.checkpoint is not None or spec.ensemble:
-            raise ValueError("the expert agent takes no checkpoint")
+            raise UserError("the expert agent takes no checkpoint")
         from metdrive_sumo.agents.expert import ExpertAgent
 
         return ExpertAgent()
@@ -50,4 +51,4 @@ def make_agent(spec: AgentSpec) -> Agent:
         checkpoint = spec.checkpoint if spec.checkpoint is not None else default_checkpoint(spec.name)
         return MetDriveAgent(checkpoint, name=spec.name, safety=spec.safety, aim_index=spec.aim_index,
                              lidar_brake=spec.lidar_brake, ensemble=spec.ensemble)
-    raise ValueError(f"unknown agent {spec.name!r} (known: {', '.join(AGENTS)})")
+    raise UserError(f"unknown agent {spec.name!r} (known: {', '.join(AGENTS)})")

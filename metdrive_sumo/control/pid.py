@@ -45,6 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.types import Control
 from metdrive_sumo.world.ego import EgoParams
 
@@ -54,7 +55,7 @@ class PIDController:
 
     def __init__(self, k_p: float, k_i: float, k_d: float, window: int = 20) -> None:
         if window < 2:
-            raise ValueError(f"PID window must hold at least 2 errors, got {window}")
+            raise ConfigError(f"PID window must hold at least 2 errors, got {window}")
         self.k_p, self.k_i, self.k_d = k_p, k_i, k_d
         self.errors: deque[float] = deque([0.0] * window, maxlen=window)
 
@@ -99,11 +100,11 @@ class ControllerConfig:
 
     def __post_init__(self) -> None:
         if self.step_dt_s <= 0 or self.waypoint_dt_s <= 0:
-            raise ValueError("step_dt_s and waypoint_dt_s must be positive")
+            raise ConfigError("step_dt_s and waypoint_dt_s must be positive")
         if not self.steer_gain > 0:
-            raise ValueError(f"steer_gain must be positive, got {self.steer_gain}")
+            raise ConfigError(f"steer_gain must be positive, got {self.steer_gain}")
         if self.aim_index < 0:
-            raise ValueError(f"aim_index must be >= 0, got {self.aim_index}")
+            raise ConfigError(f"aim_index must be >= 0, got {self.aim_index}")
 
 
 class ControllerState:

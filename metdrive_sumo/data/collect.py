@@ -24,6 +24,7 @@ import numpy as np
 import sumolib
 
 from metdrive_sumo.agents.base import Agent
+from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors import RigConfig
@@ -46,9 +47,9 @@ class PerturbationConfig:
 
     def __post_init__(self) -> None:
         if self.bursts_per_min < 0 or self.steer_noise_std < 0 or self.settle_s < 0:
-            raise ValueError("perturbation rates, noise and settle time must be >= 0")
+            raise ConfigError("perturbation rates, noise and settle time must be >= 0")
         if not 0 < self.duration_s[0] <= self.duration_s[1] or not 0 <= self.steer_offset[0] <= self.steer_offset[1]:
-            raise ValueError("perturbation duration_s and steer_offset must be ordered (low, high) ranges")
+            raise ConfigError("perturbation duration_s and steer_offset must be ordered (low, high) ranges")
 
 
 class PerturbedAgent:
@@ -104,7 +105,7 @@ class TakeoverConfig:
 
     def __post_init__(self) -> None:
         if not (0 < self.learner_s[0] <= self.learner_s[1] and 0 < self.expert_s[0] <= self.expert_s[1]):
-            raise ValueError("takeover learner_s and expert_s must be ordered positive (low, high) ranges")
+            raise ConfigError("takeover learner_s and expert_s must be ordered positive (low, high) ranges")
 
 
 class TakeoverAgent:
@@ -199,7 +200,7 @@ def collect(jobs: list[RouteJob], out_dir: Path, *, preset: str = "lite", pertur
     """Record every job into out_dir, `workers` processes at a time; episodes in job order."""
     RigConfig.preset(preset)  # a bad preset fails here, before any process starts
     if workers < 1:
-        raise ValueError(f"collect needs at least one worker, got {workers}")
+        raise ConfigError(f"collect needs at least one worker, got {workers}")
     out_dir.mkdir(parents=True, exist_ok=True)
     results: dict[int, CollectedEpisode] = {}
     context = multiprocessing.get_context("spawn")

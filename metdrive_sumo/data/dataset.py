@@ -55,6 +55,7 @@ from metdrive_sumo.data.episode import EpisodeInfo, decode_jpeg_rgb, read_episod
 from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, controller_controls, future_path,
                                          future_waypoints, history_features, light_hazards, path_end_row,
                                          smooth_controls, target_point_ego, track_arc_m)
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.training.recipe import TrainRecipe
 from metdrive_sumo.types import Route
 from metdrive_sumo.world.route import RouteError, route_through, with_target_rule
@@ -66,7 +67,7 @@ CACHE_DIR = "cache"
 PARTS_DIR = "cache.parts"  # one decoded episode per subfolder, kept across rebuilds of the cache
 
 
-class DatasetError(ValueError):
+class DatasetError(UserError):
     """A folder that cannot serve as a dataset."""
 
 
@@ -155,7 +156,7 @@ def rebuilt_route(info: EpisodeInfo) -> Route:
     try:
         return route_through(_net(info.net), info.route_edges)
     except (NetError, RouteError) as error:
-        raise DatasetError(f"cannot rebuild the route of a {info.town} episode: {error}") from None
+        raise DatasetError(f"cannot rebuild the route of a {info.town} episode: {error}") from error
 
 
 @functools.lru_cache(maxsize=16)

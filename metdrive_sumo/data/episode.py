@@ -41,6 +41,7 @@ from mcap.records import Schema
 from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoderFactory
 
 from metdrive_sumo.data.features import COLUMNS, EgoRecord, ego_records_to_array, next_target, to_ego_frame
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfig, lidar_to_bev
 from metdrive_sumo.sensors.bev import box_occupancy
 from metdrive_sumo.types import Route
@@ -51,7 +52,7 @@ STATE_TOPICS = (EGO, TARGET, LIGHT, CONTROL)
 ACTORS_ENTITY = "actors"  # the /scene entity holding the actor cubes, the ego's last
 
 
-class RecordingError(ValueError):
+class RecordingError(UserError):
     """An MCAP file that is not a complete, readable episode recording."""
 
 
@@ -167,7 +168,7 @@ def read_episode(path: str | Path) -> Episode:
         raise
     except (McapError, zstandard.ZstdError, DecodeError, EOFError, struct.error, KeyError, ValueError,
             TypeError, IndexError) as error:
-        raise RecordingError(f"{path}: not a complete episode recording ({type(error).__name__}: {error})") from None
+        raise RecordingError(f"{path}: not a complete episode recording ({type(error).__name__}: {error})") from error
 
 
 def _read(path: Path, stream: BinaryIO) -> Episode:

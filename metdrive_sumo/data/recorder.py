@@ -27,6 +27,7 @@ from foxglove.messages import (Color, CompressedImage, CubePrimitive, FrameTrans
 from metdrive_sumo.agents.base import Agent
 from metdrive_sumo.data import episode as fmt
 from metdrive_sumo.data.features import next_target, to_ego_frame
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
 from metdrive_sumo.evaluation.runner import RouteJob
 from metdrive_sumo.evaluation.suite import net_label
@@ -89,13 +90,13 @@ class Recorder:
     def __init__(self, path: str | Path, agent: Agent, rig: RigConfig | None = None, jpeg_quality: int = 90) -> None:
         self.path = Path(path)
         if self.path.suffix != ".mcap":
-            raise ValueError(f"recording path must end in .mcap, got {self.path}")
+            raise UserError(f"recording path must end in .mcap, got {self.path}")
         if self.path.is_dir():
-            raise ValueError(f"recording path {self.path} is a directory")
+            raise UserError(f"recording path {self.path} is a directory")
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as error:
-            raise ValueError(f"cannot make the folder of recording {self.path}: {error.strerror}") from None
+            raise UserError(f"cannot make the folder of recording {self.path}: {error.strerror}") from error
         self.agent = agent
         self.rig_config = rig or RigConfig.preset("lite")
         self.jpeg_quality = jpeg_quality

@@ -15,6 +15,7 @@ import numpy as np
 
 from metdrive_sumo.data.episode import Episode, decode_jpeg_rgb, read_episode
 from metdrive_sumo.data.features import COLUMNS
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.sensors import TownGeometry
 from metdrive_sumo.types import Command
 from metdrive_sumo.world.sumo import read_net
@@ -124,11 +125,11 @@ def status_line(episode: Episode, frame: int) -> str:
 def check_video_path(path: Path) -> None:
     """A video goes to a .mp4 file (not a directory); its folder is created."""
     if path.suffix != ".mp4" or path.is_dir():
-        raise ValueError(f"video path must be an .mp4 file, got {path}")
+        raise UserError(f"video path must be an .mp4 file, got {path}")
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as error:
-        raise ValueError(f"cannot make the folder of video {path}: {error.strerror}") from None
+        raise UserError(f"cannot make the folder of video {path}: {error.strerror}") from error
 
 
 def render(recording: str | Path, out: str | Path) -> int:
@@ -144,7 +145,7 @@ def render(recording: str | Path, out: str | Path) -> int:
                              (first.shape[1], first.shape[0]))
     try:
         if not writer.isOpened():
-            raise ValueError(f"cannot write video {out}")
+            raise UserError(f"cannot write video {out}")
         writer.write(first)
         for frame in frames:
             writer.write(frame)

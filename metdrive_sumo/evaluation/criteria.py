@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, route_scores
 from metdrive_sumo.types import ActorKind, Route, Snapshot
 
@@ -28,7 +29,7 @@ __all__ = ["CriteriaConfig", "CriteriaError", "Infraction", "RouteCriteria", "Ro
            "boxes_overlap"]
 
 
-class CriteriaError(ValueError):
+class CriteriaError(RuntimeError):
     """A snapshot or an input the criteria cannot score."""
 
 
@@ -53,7 +54,7 @@ class CriteriaConfig:
     def __post_init__(self) -> None:
         for name, value in vars(self).items():
             if not value > 0:
-                raise ValueError(f"CriteriaConfig.{name} must be > 0, got {value}")
+                raise ConfigError(f"CriteriaConfig.{name} must be > 0, got {value}")
 
 
 class RouteEnd(enum.Enum):

@@ -19,6 +19,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, Scores, global_record
 
 LABELS: tuple[str, ...] = (
@@ -31,7 +32,7 @@ SCORE_KEYS: tuple[str, ...] = ("score_composed", "score_penalty", "score_route")
 META_KEYS: tuple[str, ...] = ("duration_game", "duration_system", "route_length")
 
 
-class ResultsError(ValueError):
+class ResultsError(UserError):
     """A results file that does not have the leaderboard layout."""
 
 

@@ -20,11 +20,12 @@ from __future__ import annotations
 import tomllib
 from pathlib import Path
 
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.runner import RouteJob
 from metdrive_sumo.world.traffic import DENSITIES
 
 
-class ScenarioError(ValueError):
+class ScenarioError(UserError):
     """A scenario file that cannot be read."""
 
 

@@ -13,6 +13,7 @@ from typing import Any
 
 import torch
 
+from metdrive_sumo.errors import UserError
 from .config import ModelConfig
 from .metdrive import METDrive
 
@@ -20,7 +21,7 @@ CHECKPOINT_FORMAT = "metdrive-sumo-checkpoint-1"
 PLAIN_TYPES = (str, int, float, bool, type(None), torch.Tensor)
 
 
-class CheckpointError(ValueError):
+class CheckpointError(UserError):
     """A checkpoint is missing, unreadable, or does not match its own config."""
 
 

@@ -22,6 +22,8 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
+from metdrive_sumo.errors import ConfigError
+
 TEMPORAL_INPUT_BY_VARIANT = {
     "metdrive": "decomposed",
     "metdrive-no-tg": "decomposed",
@@ -91,30 +93,30 @@ class ModelConfig:
                      "image_anchors", "lidar_anchors", "image_pool_hw", "join_sizes"):
             object.__setattr__(self, name, tuple(getattr(self, name)))
         if self.variant not in TEMPORAL_INPUT_BY_VARIANT:
-            raise ValueError(f"unknown model variant {self.variant!r}; choose one of {', '.join(VARIANTS)}")
+            raise ConfigError(f"unknown model variant {self.variant!r}; choose one of {', '.join(VARIANTS)}")
         stages = len(self.widths)
         if len(self.image_depths) != stages or len(self.lidar_depths) != stages:
-            raise ValueError(f"widths, image_depths and lidar_depths need one entry per stage ({stages})")
+            raise ConfigError(f"widths, image_depths and lidar_depths need one entry per stage ({stages})")
         if not 0 <= self.fusion_stages <= stages:
-            raise ValueError(f"fusion_stages must be in [0, {stages}], got {self.fusion_stages}")
+            raise ConfigError(f"fusion_stages must be in [0, {stages}], got {self.fusion_stages}")
         if self.history_len < 2 or self.history_len % 2:
-            raise ValueError(f"history_len must be even and >= 2 (the TG loss halves it), got {self.history_len}")
+            raise ConfigError(f"history_len must be even and >= 2 (the TG loss halves it), got {self.history_len}")
         if self.num_waypoints < 2:
-            raise ValueError(f"num_waypoints must be >= 2, got {self.num_waypoints}")
+            raise ConfigError(f"num_waypoints must be >= 2, got {self.num_waypoints}")
         bad_heads = [w for w in self.widths[stages - self.fusion_stages:] if w % self.fusion_heads]
         if bad_heads or self.d_model % self.temporal_heads or self.d_model % 2:
-            raise ValueError("fusion_heads must divide the fused stage widths, temporal_heads must divide "
+            raise ConfigError("fusion_heads must divide the fused stage widths, temporal_heads must divide "
                              "d_model, and d_model must be even")
         if self.occupancy_weight < 0 or self.light_weight < 0 or self.occupancy_pos_weight <= 0:
-            raise ValueError("need occupancy_weight >= 0, light_weight >= 0 and occupancy_pos_weight > 0")
+            raise ConfigError("need occupancy_weight >= 0, light_weight >= 0 and occupancy_pos_weight > 0")
         if self.num_path_points not in (0, *range(2, 65)) or not self.path_spacing_m > 0 or self.path_weight < 0:
-            raise ValueError("need num_path_points 0 (no path head) or 2 to 64, path_spacing_m > 0 and path_weight >= 0")
+            raise ConfigError("need num_path_points 0 (no path head) or 2 to 64, path_spacing_m > 0 and path_weight >= 0")
         if self.occupancy_weight > 0 and stages < 2:
-            raise ValueError("an occupancy head needs at least 2 stages (it adds the second one's map)")
+            raise ConfigError("an occupancy head needs at least 2 stages (it adds the second one's map)")
         if len(self.image_pool_hw) != 2 or min(self.image_pool_hw) < 1:
-            raise ValueError(f"image_pool_hw must be two sizes >= 1, got {self.image_pool_hw}")
+            raise ConfigError(f"image_pool_hw must be two sizes >= 1, got {self.image_pool_hw}")
         if not self.join_sizes or self.join_sizes[-1] != self.gru_hidden:
-            raise ValueError("join_sizes must end with gru_hidden (the GRU's initial hidden state)")
+            raise ConfigError("join_sizes must end with gru_hidden (the GRU's initial hidden state)")
 
     @property
     def temporal_input(self) -> str:
@@ -139,7 +141,7 @@ class ModelConfig:
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(values) - known)
         if unknown:
-            raise ValueError(f"unknown model config key(s): {', '.join(unknown)}")
+            raise ConfigError(f"unknown model config key(s): {', '.join(unknown)}")
         return cls(**values)
 
     def replace(self, **overrides: Any) -> ModelConfig:

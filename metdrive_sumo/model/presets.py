@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from metdrive_sumo.errors import ConfigError
 from .config import ModelConfig
 from .metdrive import METDrive
 
@@ -35,7 +36,7 @@ PRESETS = tuple(PRESET_OVERRIDES)
 def model_config(preset: str, variant: str = "metdrive", **overrides: Any) -> ModelConfig:
     """The preset's config for ``variant``, with field overrides (an unknown name is an error)."""
     if preset not in PRESET_OVERRIDES:
-        raise ValueError(f"unknown model preset {preset!r}; choose one of {', '.join(PRESETS)}")
+        raise ConfigError(f"unknown model preset {preset!r}; choose one of {', '.join(PRESETS)}")
     return ModelConfig().replace(**{**PRESET_OVERRIDES[preset], "variant": variant, **overrides})
 
 

@@ -16,6 +16,8 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
+from metdrive_sumo.errors import UserError
+
 MARKING_WIDTH_M = 0.15
 DASH_LENGTH_M = 3.0
 DASH_PERIOD_M = 9.0
@@ -38,7 +40,7 @@ AddPolygons = Callable[[str, list[np.ndarray], str], None]  # (layer, polygons, 
 HeadRow = tuple[np.ndarray, float, str, int, str, int]  # (xy, facing, tls id, link index, lane id, pole index)
 
 
-class GeometryError(ValueError):
+class GeometryError(UserError):
     """The net cannot be turned into sensor geometry."""
 
 

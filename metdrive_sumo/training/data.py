@@ -19,6 +19,7 @@ import torch
 from torch.utils.data import Dataset
 
 from metdrive_sumo.data.features import COLUMNS
+from metdrive_sumo.errors import ConfigError, UserError
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfig
 from metdrive_sumo.training.recipe import TrainRecipe
@@ -62,10 +63,10 @@ def eventful_frames(states: np.ndarray, frames: np.ndarray, horizon_rows: int) -
 def split_by_episode(episodes: Sequence[str], val_fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
     """Sample indices (train, validation): a seeded share of whole episodes is held out, never part of one."""
     if not 0.0 < val_fraction < 1.0:
-        raise ValueError(f"val_fraction must be in (0, 1), got {val_fraction}")
+        raise ConfigError(f"val_fraction must be in (0, 1), got {val_fraction}")
     names = sorted(set(episodes))
     if len(names) < 2:
-        raise ValueError(f"a validation split by episode needs at least 2 episodes, got {len(names)}")
+        raise UserError(f"a validation split by episode needs at least 2 episodes, got {len(names)}")
     count = min(len(names) - 1, max(1, round(val_fraction * len(names))))
     held_out = set(np.random.default_rng(seed).choice(names, size=count, replace=False).tolist())
     is_val = np.array([episode in held_out for episode in episodes])

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from metdrive_sumo.data.features import HISTORY_CONTROLS
+from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.model.presets import model_config
 from metdrive_sumo.training.viewpoint import ViewpointShift
@@ -60,24 +61,24 @@ class TrainRecipe:
     def __post_init__(self) -> None:
         _ = self.viewpoint  # ViewpointShift validates its fields
         if set(self.model_overrides) & set(_RECIPE_MODEL_FIELDS):
-            raise ValueError(f"model_overrides must not set {', '.join(_RECIPE_MODEL_FIELDS)}: the recipe's fields do")
+            raise ConfigError(f"model_overrides must not set {', '.join(_RECIPE_MODEL_FIELDS)}: the recipe's fields do")
         if self.history_controls not in HISTORY_CONTROLS:
-            raise ValueError(f"history_controls must be one of {', '.join(HISTORY_CONTROLS)}, "
+            raise ConfigError(f"history_controls must be one of {', '.join(HISTORY_CONTROLS)}, "
                              f"got {self.history_controls!r}")
         if self.target_rule not in TARGET_RULES:
-            raise ValueError(f"target_rule must be one of {', '.join(TARGET_RULES)}, got {self.target_rule!r}")
+            raise ConfigError(f"target_rule must be one of {', '.join(TARGET_RULES)}, got {self.target_rule!r}")
         if self.eventful_weight < 0:
-            raise ValueError(f"eventful_weight must be >= 0, got {self.eventful_weight}")
+            raise ConfigError(f"eventful_weight must be >= 0, got {self.eventful_weight}")
         if not 0 <= self.history_dropout < 1:
-            raise ValueError(f"history_dropout must be in [0, 1), got {self.history_dropout}")
+            raise ConfigError(f"history_dropout must be in [0, 1), got {self.history_dropout}")
         if self.epochs < 1 or self.batch_size < 2:
-            raise ValueError(f"need epochs >= 1 and batch_size >= 2, got {self.epochs} and {self.batch_size}")
+            raise ConfigError(f"need epochs >= 1 and batch_size >= 2, got {self.epochs} and {self.batch_size}")
         if not (self.lr > 0 and self.weight_decay >= 0 and self.grad_clip_norm > 0
                 and 0 <= self.final_lr_fraction <= 1 and 0 <= self.warmup_fraction < 1):
-            raise ValueError("need lr > 0, weight_decay >= 0, grad_clip_norm > 0, final_lr_fraction in [0, 1] "
+            raise ConfigError("need lr > 0, weight_decay >= 0, grad_clip_norm > 0, final_lr_fraction in [0, 1] "
                              "and warmup_fraction in [0, 1)")
         if not self.steer_gain > 0:
-            raise ValueError(f"steer_gain must be positive, got {self.steer_gain}")
+            raise ConfigError(f"steer_gain must be positive, got {self.steer_gain}")
 
     @property
     def viewpoint(self) -> ViewpointShift:

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from metdrive_sumo.data.features import HISTORY_CONTROLS
+from metdrive_sumo.errors import ConfigError, UserError
 from metdrive_sumo.model.checkpoint import CheckpointError
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS, RigConfig
@@ -42,19 +43,19 @@ class InputSpec:
 
     def __post_init__(self) -> None:
         if self.target_rule not in TARGET_RULES:
-            raise ValueError(f"unknown target_rule {self.target_rule!r}; choose one of {', '.join(TARGET_RULES)}")
+            raise ConfigError(f"unknown target_rule {self.target_rule!r}; choose one of {', '.join(TARGET_RULES)}")
         if self.history_controls not in HISTORY_CONTROLS:
-            raise ValueError(f"unknown history_controls {self.history_controls!r}; choose one of "
+            raise ConfigError(f"unknown history_controls {self.history_controls!r}; choose one of "
                              f"{', '.join(HISTORY_CONTROLS)}")
         if self.sensor_preset not in SENSOR_PRESETS:
-            raise ValueError(f"unknown sensor preset {self.sensor_preset!r}; choose one of {', '.join(SENSOR_PRESETS)}")
+            raise ConfigError(f"unknown sensor preset {self.sensor_preset!r}; choose one of {', '.join(SENSOR_PRESETS)}")
         if not self.steer_gain > 0:
-            raise ValueError(f"steer_gain must be positive, got {self.steer_gain}")
+            raise ConfigError(f"steer_gain must be positive, got {self.steer_gain}")
         if self.history_stride < 1 or self.control_smoothing_rows < 1:
-            raise ValueError("history_stride and control_smoothing_rows must be >= 1 policy step, "
+            raise ConfigError("history_stride and control_smoothing_rows must be >= 1 policy step, "
                              f"got {self.history_stride} and {self.control_smoothing_rows}")
         if not self.policy_dt_s > 0 or not 0 <= self.jpeg_quality <= 100:
-            raise ValueError(f"need policy_dt_s > 0 and jpeg_quality in [0, 100], got {self.policy_dt_s}, "
+            raise ConfigError(f"need policy_dt_s > 0 and jpeg_quality in [0, 100], got {self.policy_dt_s}, "
                              f"{self.jpeg_quality}")
 
     def history_rows_for(self, history_len: int) -> int:
@@ -66,7 +67,7 @@ class InputSpec:
         rig = RigConfig.preset(self.sensor_preset)
         camera_hw = (rig.camera.height_px, rig.camera.width_px)
         if camera_hw != model.image_hw or rig.bev.shape != (model.bev_channels, *model.bev_hw):
-            raise ValueError(f"sensor preset {self.sensor_preset!r} gives a {camera_hw} image and a {rig.bev.shape} "
+            raise ConfigError(f"sensor preset {self.sensor_preset!r} gives a {camera_hw} image and a {rig.bev.shape} "
                              f"BEV; the model expects {model.image_hw} and {(model.bev_channels, *model.bev_hw)}")
         return rig
 
@@ -93,4 +94,4 @@ def sensor_preset_of(rig: RigConfig) -> str:
     for name in SENSOR_PRESETS:
         if RigConfig.preset(name) == rig:
             return name
-    raise ValueError(f"the recorded sensor rig is none of the presets {', '.join(SENSOR_PRESETS)}")
+    raise UserError(f"the recorded sensor rig is none of the presets {', '.join(SENSOR_PRESETS)}")

@@ -30,6 +30,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from torch.utils.data import DataLoader, Subset
 
 from metdrive_sumo.data.features import HISTORY_FEATURES
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 from metdrive_sumo.model.config import ModelConfig
 from metdrive_sumo.model.losses import temporal_guidance_loss, waypoint_l1_loss
@@ -43,6 +44,10 @@ from metdrive_sumo.training.viewpoint import shift_viewpoints
 
 LAST, BEST, LOG_CSV, LOSS_PNG = "last.pt", "best.pt", "train_log.csv", "loss_curve.png"
 PLOT_EVERY_S = 30.0  # the loss curve (about 0.3 s to draw) is redrawn at most this often, and after the last epoch
+
+
+class LossNotFiniteError(RuntimeError):
+    """The training loss became NaN or infinite: the run diverged."""
 
 
 @dataclass(frozen=True)
@@ -85,7 +90,7 @@ def _train(data: TrainingData, out_dir: Path, recipe: TrainRecipe, resume: bool,
     train_indices, val_indices = split_by_episode(data.episodes, recipe.val_fraction, recipe.seed)
     steps_per_epoch = len(train_indices) // recipe.batch_size
     if steps_per_epoch == 0:
-        raise ValueError(f"{len(train_indices)} training samples do not fill one batch of {recipe.batch_size}")
+        raise UserError(f"{len(train_indices)} training samples do not fill one batch of {recipe.batch_size}")
     model, optimizer, scheduler = _fresh_run(config, recipe, steps_per_epoch)
     provenance = {
         INPUT_SPEC_KEY: data.inputs.to_dict(),
@@ -204,7 +209,7 @@ def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Opt
         batch = shift_viewpoints(batch, rig, recipe.viewpoint)
         losses = model.loss(drop_history_controls(batch, recipe.history_dropout))
         if not torch.isfinite(losses["loss"]):
-            raise ValueError(f"training loss became {losses['loss'].item()} at step {step} of the epoch: lower the lr")
+            raise LossNotFiniteError(f"training loss became {losses['loss'].item()} at step {step} of the epoch: lower the lr")
         optimizer.zero_grad(set_to_none=True)
         losses["loss"].backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), recipe.grad_clip_norm)

@@ -32,6 +32,7 @@ import torch
 import torch.nn.functional as F
 
 from metdrive_sumo.data.features import HISTORY_FEATURES
+from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.sensors import RigConfig
 from metdrive_sumo.sensors.bev import OCCUPANCY_DOWNSAMPLE
 
@@ -51,9 +52,9 @@ class ViewpointShift:
 
     def __post_init__(self) -> None:
         if not 0 <= self.probability <= 1:
-            raise ValueError(f"viewpoint shift probability must be in [0, 1], got {self.probability}")
+            raise ConfigError(f"viewpoint shift probability must be in [0, 1], got {self.probability}")
         if self.lateral_m < 0 or not 0 <= self.yaw_deg < 45 or self.rejoin_m <= 0:
-            raise ValueError("viewpoint shift needs lateral_m >= 0, yaw_deg in [0, 45) and rejoin_m > 0, got "
+            raise ConfigError("viewpoint shift needs lateral_m >= 0, yaw_deg in [0, 45) and rejoin_m > 0, got "
                              f"{self.lateral_m}, {self.yaw_deg}, {self.rejoin_m}")
 
 
@@ -135,7 +136,7 @@ def _warp_camera(image: torch.Tensor, lateral_m: torch.Tensor, yaw_rad: torch.Te
     pixel) below the horizon, the rotation's above it."""
     camera = rig.camera
     if camera.pitch_deg != 0:
-        raise ValueError("viewpoint shift needs a camera with pitch 0")
+        raise ConfigError("viewpoint shift needs a camera with pitch 0")
     size, _, height, width = image.shape
     f, cx, cy = float(camera.focal_px), camera.width_px / 2, camera.height_px / 2
     mx, my, mz = camera.mount_x_m, camera.mount_y_m, camera.mount_z_m

@@ -19,6 +19,7 @@ from itertools import pairwise
 import numpy as np
 import sumolib
 
+from metdrive_sumo.errors import ConfigError, UserError
 from metdrive_sumo.types import Command, Route
 
 VCLASS = "passenger"
@@ -39,7 +40,7 @@ Lane = sumolib.net.lane.Lane
 Connection = sumolib.net.connection.Connection
 
 
-class RouteError(ValueError):
+class RouteError(UserError):
     """A route that cannot be planned: unknown edge, unreachable goal, impossible length."""
 
 

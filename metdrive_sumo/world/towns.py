@@ -17,6 +17,8 @@ from pathlib import Path
 
 import sumolib
 
+from metdrive_sumo.errors import UserError
+
 TOWNS: tuple[str, ...] = ("town01", "town02", "town03", "town04", "town05", "town06", "town07", "town10")
 NETWORKS_DIR = Path(__file__).resolve().parents[2] / "networks"
 
@@ -47,7 +49,7 @@ OPENDRIVE_TYPEMAPS: tuple[str, ...] = ("opendriveNetconvert.typ.xml", "opendrive
 Inputs = list[tuple[str, Path]]  # (netconvert option, input file), in a fixed order
 
 
-class NetError(ValueError):
+class NetError(UserError):
     """A net that cannot be found, built or read; the message is one line."""
 
 
@@ -126,9 +128,9 @@ def sumo_home() -> Path:
     """SUMO's installation folder: the eclipse-sumo package's, else $SUMO_HOME."""
     try:
         import sumo
-    except ImportError:
+    except ImportError as error:
         if "SUMO_HOME" not in os.environ:
-            raise NetError("SUMO not found: install eclipse-sumo or set SUMO_HOME") from None
+            raise NetError("SUMO not found: install eclipse-sumo or set SUMO_HOME") from error
         return Path(os.environ["SUMO_HOME"])
     return Path(sumo.SUMO_HOME)
 
@@ -191,7 +193,7 @@ def _read_net(path: Path, **options: bool) -> sumolib.net.Net:
         net = sumolib.net.readNet(str(path), **options)
     except Exception as exc:  # sumolib raises SAX, key and value errors alike
         detail = str(exc).splitlines()[0] if str(exc) else ""
-        raise NetError(f"cannot read net {path}: {type(exc).__name__} {detail}".rstrip()) from None
+        raise NetError(f"cannot read net {path}: {type(exc).__name__} {detail}".rstrip()) from exc
     if not net.getEdges():
         raise NetError(f"cannot read net {path}: it has no edges")
     return net

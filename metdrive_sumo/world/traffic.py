@@ -13,6 +13,7 @@ import libsumo
 import numpy as np
 import sumolib
 
+from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.types import ActorKind
 
 DENSITIES = ("empty", "light", "dense")
@@ -60,7 +61,7 @@ class Population:
 def population_for(net: sumolib.net.Net, density: str) -> Population:
     """How many vehicles and pedestrians a town carries at a density preset, from its lane lengths."""
     if density not in DENSITIES:
-        raise ValueError(f"unknown traffic density {density!r} (known: {', '.join(DENSITIES)})")
+        raise ConfigError(f"unknown traffic density {density!r} (known: {', '.join(DENSITIES)})")
     vehicles_per_lane_km, pedestrians_per_sidewalk_km = {"empty": (0, 0), "light": (4.0, 2.0),
                                                          "dense": (14.0, 5.0)}[density]
     driving_km = sidewalk_km = 0.0
