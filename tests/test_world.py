@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -222,3 +223,19 @@ def test_a_vehicle_beside_the_ego_may_not_change_lanes_until_it_is_clear() -> No
             lanes_after.append(libsumo.vehicle.getLaneID("probe"))
     assert lanes_beside == {"g33_g23_1"} and modes_beside == {0}  # no lane changes while beside the ego
     assert "g33_g23_2" in lanes_after or any(lane.startswith(":g23") for lane in lanes_after)
+
+
+def test_a_world_that_fails_after_sumo_started_closes_it_and_the_next_one_starts() -> None:
+    context = prepare(RouteJob(net="town02", seed=1, route_length_m=300.0))
+    empty = population_for(context.net, "empty")
+    broken = dataclasses.replace(context.route, edges=("no_such_edge",))  # SUMO refuses the ego's route
+    world = SumoWorld(context.net_path, context.net, broken, empty, 0)
+    assert (world.traffic, world.ego, world.snapshot) == (None, None, None)
+    with pytest.raises(libsumo.TraCIException, match="no_such_edge"):
+        with world:
+            pass
+    assert not libsumo.simulation.isLoaded()  # closed, not left running until the next start
+    with SumoWorld(context.net_path, context.net, context.route, empty, 0) as world:
+        for _ in range(20):
+            snapshot = world.step(Control(throttle=0.5))
+        assert snapshot.ego.speed_mps > 0.5 and snapshot.ego_lane_id.startswith(context.route.edges[0])

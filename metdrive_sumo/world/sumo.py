@@ -98,17 +98,25 @@ class SumoWorld:
         self._lane_keeping: set[str] = set()  # vehicles beside the ego, kept from changing lanes
         self._running = False
         self.sumo_step_wall_s = 0.0  # wall time spent inside SUMO's own stepping
+        self.traffic: Traffic | None = None  # the rest exist while the simulation runs (inside `with`)
+        self.ego: BicycleModel | None = None
+        self._snapshot: Snapshot | None = None
 
     def __enter__(self) -> SumoWorld:
+        """Start SUMO, the traffic and the ego; if any of it fails, SUMO is closed again before the error leaves."""
         libsumo.start(self._sumo_command())
         self._running = True
-        Traffic.define_types()
-        self.traffic = Traffic(self.net, self._population, np.random.default_rng(self.seed))
-        self._add_ego()
-        self.traffic.spawn_initial()
-        self._subscribe_context()
-        self._snapshot = self.step(Control(brake=1.0))
-        self._clear_around_ego()
+        try:
+            Traffic.define_types()
+            self.traffic = Traffic(self.net, self._population, np.random.default_rng(self.seed))
+            self._add_ego()
+            self.traffic.spawn_initial()
+            self._subscribe_context()
+            self._snapshot = self.step(Control(brake=1.0))
+            self._clear_around_ego()
+        except BaseException:
+            self.close()
+            raise
         return self
 
     def _subscribe_context(self) -> None:
@@ -117,9 +125,13 @@ class SumoWorld:
             libsumo.vehicle.subscribeContext(EGO_ID, domain, self.config.context_radius_m, variables)
 
     def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """End the simulation (once; later calls do nothing), so the process can start another."""
         if self._running:
-            libsumo.close()
             self._running = False
+            libsumo.close()
 
     def _sumo_command(self) -> list[str]:
         """The SUMO command line, built in this one place."""
