@@ -319,8 +319,7 @@ def _pipeline(args: argparse.Namespace) -> None:
     """The lite recipe end to end: `collect` perturbed expert episodes on the training towns, `train`, then
     DAgger rounds (`collect --learner` with the best checkpoint so far, fine-tune on every episode with
     `train --init`), then install the last best checkpoint."""
-    import shutil
-
+    from metdrive_sumo.atomic import copy_atomic
     from metdrive_sumo.data.collect import TRAINING_TOWNS
 
     if args.dagger_rounds < 0 or args.dagger_epochs < 1:
@@ -341,10 +340,7 @@ def _pipeline(args: argparse.Namespace) -> None:
         best = _train_recipe(episodes, args.out / f"{recipe.variant}-dagger{round_number}", fine_tuning,
                              threads=args.threads)
     if args.install:
-        args.install.parent.mkdir(parents=True, exist_ok=True)
-        part = args.install.with_name(f".{args.install.name}.part")
-        shutil.copyfile(best, part)
-        part.replace(args.install)
+        copy_atomic(best, args.install)
         console.print(f"installed: {args.install}")
 
 

@@ -110,12 +110,19 @@ class Snapshot:
     ego_lane_id: str = ""  # SUMO lane the ego is on ("" if off-road)
 
 
+POINT_SPACING_M = 1.0  # between a route's dense points, as world.route builds them
+
+
 @dataclass(frozen=True)
 class Route:
-    """A route through the net: SUMO edges, dense 1 m points and sparse target points."""
+    """A route through the net: SUMO edges, dense points ``point_spacing_m`` apart and sparse target points.
+
+    Dense point indices (``Snapshot.route_index``, ``target_point_index``) become metres along the
+    route through :meth:`along_m`.
+    """
 
     edges: tuple[str, ...]
-    points_xy_m: np.ndarray  # (N, 2) 1 m apart along the lane centre lines
+    points_xy_m: np.ndarray  # (N, 2) point_spacing_m apart along the lane centre lines
     heading_rad: np.ndarray  # (N,)
     lane_ids: tuple[str, ...]  # (N,) lane (incl. internal junction lanes) of each point
     commands: np.ndarray  # (N,) int8, Command of each point
@@ -123,10 +130,15 @@ class Route:
     target_commands: np.ndarray  # (M,) int8
     target_point_index: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # (M,) dense index
     target_handover_m: float = 4.0  # a target is handed on once it is nearer than this along the route
+    point_spacing_m: float = POINT_SPACING_M
+
+    def along_m(self, index: float) -> float:
+        """Distance along the route from its first dense point to (fractional) dense point ``index``."""
+        return float(index) * self.point_spacing_m
 
     @property
     def length_m(self) -> float:
-        return float(len(self.points_xy_m) - 1)
+        return self.along_m(len(self.points_xy_m) - 1)
 
     def offset_m(self, index: int, x_m: float, y_m: float, window_points: int = 4) -> float:
         """Signed distance (+ left) from (x_m, y_m) to the centre line within ``window_points`` of ``index``."""

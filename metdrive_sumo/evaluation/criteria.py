@@ -120,7 +120,7 @@ def _wrap_rad(angle_rad: np.ndarray | float) -> np.ndarray | float:
 class RouteCriteria:
     """Route completion and infractions of one route, updated snapshot by snapshot.
 
-    Route progress is the highest ``snapshot.route_index`` reached, 1 m per dense point.
+    Route progress is the highest ``snapshot.route_index`` reached, in metres by ``Route.along_m``.
 
     Args:
         route: the route driven; ``route.length_m`` is the length scored and timed.
@@ -183,7 +183,7 @@ class RouteCriteria:
         """Share of the route passed so far (100 once completed)."""
         if self._end is RouteEnd.COMPLETED:
             return 100.0
-        return min(100.0, 100.0 * self._max_index / self.route_length_m)
+        return min(100.0, 100.0 * self.route.along_m(self._max_index) / self.route_length_m)
 
     @property
     def outside_route_lanes_pct(self) -> float:
@@ -298,7 +298,7 @@ class RouteCriteria:
         """Route progress, and the share of it driven outside the route lanes or out of the route."""
         if snapshot.route_index <= self._max_index:
             return
-        gained_m = float(snapshot.route_index - self._max_index)
+        gained_m = self.route.along_m(snapshot.route_index - self._max_index)
         self._max_index = snapshot.route_index
         self._driven_route_m += gained_m
         if snapshot.ego_lane_id not in self._on_route_lanes:

@@ -11,14 +11,12 @@ is written, so the file is consistent after every route.
 
 from __future__ import annotations
 
-import contextlib
 import json
-import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from metdrive_sumo.atomic import write_text_atomic
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, Scores, global_record
 
@@ -205,26 +203,8 @@ def results_from_json(data: object, source: str = "results") -> Results:
 
 
 # -------------------------------------------------------------------- files
-def write_text_atomic(path: str | Path, text: str) -> None:
-    """Write `text` through a temp file in the same directory and os.replace: never a half-written file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as stream:
-            stream.write(text)
-            stream.flush()
-            os.fsync(stream.fileno())
-        os.chmod(tmp_name, 0o644)
-        os.replace(tmp_name, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp_name)
-        raise
-
-
 def write_json_atomic(path: str | Path, data: object) -> None:
-    """Write `data` as JSON atomically (see write_text_atomic)."""
+    """Write `data` as JSON atomically (atomic.write_text_atomic)."""
     write_text_atomic(path, json.dumps(data, indent=4, sort_keys=True, allow_nan=False))
 
 

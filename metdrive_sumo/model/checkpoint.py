@@ -6,13 +6,12 @@ Written atomically (temporary file in the same folder, fsync, rename) and read w
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import torch
 
+from metdrive_sumo.atomic import atomic_write
 from metdrive_sumo.errors import UserError
 from .config import ModelConfig
 from .metdrive import METDrive
@@ -31,17 +30,8 @@ def save_checkpoint(path: str | Path, model: METDrive, config: ModelConfig, extr
     path = Path(path)
     payload = {"format": CHECKPOINT_FORMAT, "config": config.to_dict(),
                "state_dict": model.state_dict(), "extra": extra}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(handle, "wb") as file:
-            torch.save(payload, file)
-            file.flush()
-            os.fsync(file.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    with atomic_write(path) as file:
+        torch.save(payload, file)
 
 
 def load_checkpoint(path: str | Path) -> tuple[METDrive, ModelConfig, dict[str, Any]]:

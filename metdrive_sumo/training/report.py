@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import csv
 import io
-import os
-import tempfile
 from pathlib import Path
 
 import matplotlib
@@ -13,7 +11,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after choosing the file-only backend)
 
-from metdrive_sumo.evaluation.results import write_text_atomic  # noqa: E402
+from metdrive_sumo.atomic import atomic_write, write_text_atomic  # noqa: E402
 
 LOG_COLUMNS = ("epoch", "lr", "train_loss", "train_l1", "train_tg", "train_occupancy", "train_light", "train_path",
                "val_l1", "val_tg", "val_occupancy", "val_light", "val_path", "val_ade_m", "val_fde_m",
@@ -51,15 +49,8 @@ def write_loss_curve(path: Path, history: list[dict[str, float]], title: str) ->
         axes.grid(alpha=0.3)
         axes.legend()
     figure.suptitle(title)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
-        with os.fdopen(handle, "wb") as file:
+        with atomic_write(path) as file:
             figure.savefig(file, format="png", dpi=100)
-        os.chmod(temporary, 0o644)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
     finally:
         plt.close(figure)

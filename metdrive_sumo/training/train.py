@@ -43,6 +43,8 @@ from metdrive_sumo.training.spec import INPUT_SPEC_KEY
 from metdrive_sumo.training.viewpoint import shift_viewpoints
 
 LAST, BEST, LOG_CSV, LOSS_PNG = "last.pt", "best.pt", "train_log.csv", "loss_curve.png"
+TRAIN_LOSSES = ("loss", "l1", "tg", "occupancy", "light", "path")  # METDrive.loss keys, logged as train_<name>
+VAL_LOSSES = TRAIN_LOSSES[1:]  # logged as val_<name>: the weighted total is a training quantity
 PLOT_EVERY_S = 30.0  # the loss curve (about 0.3 s to draw) is redrawn at most this often, and after the last epoch
 
 
@@ -203,8 +205,7 @@ def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Opt
                  scheduler: torch.optim.lr_scheduler.LRScheduler, recipe: TrainRecipe, rig: RigConfig,
                  on_step: Any) -> dict[str, float]:
     model.train()
-    sums, count = {"train_loss": 0.0, "train_l1": 0.0, "train_tg": 0.0, "train_occupancy": 0.0, "train_light": 0.0,
-                   "train_path": 0.0}, 0
+    sums, count = {f"train_{name}": 0.0 for name in TRAIN_LOSSES}, 0
     for step, batch in enumerate(loader):
         batch = shift_viewpoints(batch, rig, recipe.viewpoint)
         losses = model.loss(drop_history_controls(batch, recipe.history_dropout))
@@ -216,8 +217,8 @@ def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Opt
         optimizer.step()
         scheduler.step()
         size = len(batch["waypoints"])
-        for key in ("loss", "l1", "tg", "occupancy", "light", "path"):
-            sums[f"train_{key}"] += losses[key].item() * size
+        for name in TRAIN_LOSSES:
+            sums[f"train_{name}"] += losses[name].item() * size
         count += size
         on_step(f"loss {sums['train_loss'] / count:.3f}")
     return {key: value / count for key, value in sums.items()}
@@ -228,8 +229,7 @@ def evaluate(model: METDrive, loader: DataLoader) -> dict[str, float]:
     """Validation L1, TG and auxiliary losses, ADE and FDE (metres) of the full-span prediction, in eval mode."""
     model.eval()
     config = model.config
-    sums = {"val_l1": 0.0, "val_tg": 0.0, "val_occupancy": 0.0, "val_light": 0.0, "val_path": 0.0, "val_ade_m": 0.0,
-            "val_fde_m": 0.0}
+    sums = {f"val_{name}": 0.0 for name in VAL_LOSSES} | {"val_ade_m": 0.0, "val_fde_m": 0.0}
     count = 0
     for batch in loader:
         output = model(batch, with_partials=config.uses_tg_loss, with_aux=model.has_aux_heads)

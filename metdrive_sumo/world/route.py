@@ -20,10 +20,9 @@ import numpy as np
 import sumolib
 
 from metdrive_sumo.errors import ConfigError, UserError
-from metdrive_sumo.types import Command, Route
+from metdrive_sumo.types import POINT_SPACING_M, Command, Route
 
 VCLASS = "passenger"
-POINT_SPACING_M = 1.0
 TARGET_SPACING_M = 50.0
 APPROACH_M = 20.0  # a turn command starts this far before the junction
 LANE_CHANGE_START_AFTER_M = 10.0  # a lane change starts this far into the edge (queues form at its end) ...
@@ -329,6 +328,7 @@ def _build_route(net: Net, edges: list[Edge], start_pos_m: float | None) -> Rout
         target_xy_m=points[target_index],
         target_commands=commands[target_index],
         target_point_index=target_index,
+        point_spacing_m=POINT_SPACING_M,
     )
 
 

@@ -261,9 +261,9 @@ class SumoWorld:
 
     def _ego_light(self) -> LightInfo | None:
         """The next light on the route, kept until the ego is LIGHT_LOOKBEHIND_M past its stop line."""
-        front_index = self._route_index + self.ego.state.length_m / 2
+        front_m = self.route.along_m(self._route_index) + self.ego.state.length_m / 2
         for signal in self.signals:
-            distance_m = signal.stop_index - front_index
+            distance_m = self.route.along_m(signal.stop_index) - front_m
             if distance_m >= -LIGHT_LOOKBEHIND_M:
                 state = libsumo.trafficlight.getRedYellowGreenState(signal.tls_id)[signal.link_index]
                 return LightInfo(signal.tls_id, signal.link_index, state, float(distance_m))
