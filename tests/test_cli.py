@@ -3,19 +3,12 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
 
-def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", *args], cwd=cwd, capture_output=True,
-                          text=True, timeout=300)
-
-
-def test_run_drives_a_route_and_writes_leaderboard_results(tmp_path: Path) -> None:
+def test_run_drives_a_route_and_writes_leaderboard_results(cli, tmp_path: Path) -> None:
     done = cli("run", "--net", "town02", "--seed", "1", "--route-length", "300", "--quiet", "--out", "out",
                cwd=tmp_path)
     assert done.returncode == 0, done.stderr
@@ -28,16 +21,11 @@ def test_run_drives_a_route_and_writes_leaderboard_results(tmp_path: Path) -> No
     assert [p.name for p in (tmp_path / "out").iterdir()] == ["simulation_results.json"]
 
 
-def test_nets_list_shows_every_town(tmp_path: Path) -> None:
+def test_nets_list_shows_every_town(cli, tmp_path: Path) -> None:
     done = cli("nets", "list", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     for town in ("town01", "town02", "town03", "town04", "town05", "town06", "town07", "town10"):
         assert town in done.stdout
-
-
-def _write(path: Path, text: str) -> Path:
-    path.write_text(text)
-    return path
 
 
 @pytest.mark.parametrize("args, message", [
@@ -51,14 +39,12 @@ def _write(path: Path, text: str) -> Path:
     (("--net", "town02", "--route-length", "1000000"), "route"),
     (("--net", "town02", "--aim-index", "-1"), "aim_index must be >= 0"),
 ])
-def test_bad_input_gives_one_error_line_and_no_results(tmp_path: Path, args: tuple[str, ...], message: str) -> None:
-    _write(tmp_path / "bad.net.xml", "<net><edge id='a'")
-    _write(tmp_path / "notes.txt", "not a net")
+def test_bad_input_gives_one_error_line_and_no_results(bad_input, tmp_path: Path, args: tuple[str, ...],
+                                                       message: str) -> None:
+    (tmp_path / "bad.net.xml").write_text("<net><edge id='a'")
+    (tmp_path / "notes.txt").write_text("not a net")
     args = tuple(a.replace("{tmp}", str(tmp_path)) for a in args)
-    done = cli("run", *args, "--quiet", "--out", "out", cwd=tmp_path)
-    assert done.returncode == 2
-    lines = done.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], done.stderr
+    bad_input("run", *args, "--quiet", "--out", "out", cwd=tmp_path, message=message)
     assert not (tmp_path / "out").exists()
 
 
@@ -87,7 +73,7 @@ def test_train_pipeline_and_the_python_api_share_one_recipe_by_default() -> None
     assert changed == shipped.replace(path_points=0, variant="transfuser", init_from="a.pt", seed=3)
 
 
-def test_every_option_states_its_default_and_meaning(tmp_path: Path) -> None:
+def test_every_option_states_its_default_and_meaning(cli, tmp_path: Path) -> None:
     import argparse
 
     from metdrive_sumo.cli import build_parser
@@ -114,7 +100,7 @@ def test_every_option_states_its_default_and_meaning(tmp_path: Path) -> None:
         assert shown in run_help
 
 
-def test_version_prints_the_package_version(tmp_path: Path) -> None:
+def test_version_prints_the_package_version(cli, tmp_path: Path) -> None:
     from importlib.metadata import version
 
     done = cli("--version", cwd=tmp_path)
@@ -124,14 +110,11 @@ def test_version_prints_the_package_version(tmp_path: Path) -> None:
 @pytest.mark.parametrize("args, message", [
     (("train", "--data", ".", "--out", "o", "--path-points", "1"), "num_path_points"),  # a config value
     (("eval", "--nets", "town02", "--workers", "0"), "--workers: must be >= 1"),
-    (("render", "missing.mcap", "--out", "o.mp4"), "missing.mcap"),  # an OS error on a path the user named
-])
-def test_other_commands_report_bad_input_in_one_line(tmp_path: Path, args: tuple[str, ...], message: str) -> None:
-    done = cli(*args, cwd=tmp_path)
-    lines = done.stderr.strip().splitlines()
-    assert done.returncode == 2 and len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], \
-        done.stderr
-    assert not (tmp_path / "o").exists() and not (tmp_path / "o.mp4").exists()
+])  # an OS error on a path the user named: test_recording.test_bad_paths_give_one_error_line
+def test_other_commands_report_bad_input_in_one_line(bad_input, tmp_path: Path, args: tuple[str, ...],
+                                                     message: str) -> None:
+    bad_input(*args, cwd=tmp_path, message=message)
+    assert not (tmp_path / "o").exists()
 
 
 @pytest.mark.parametrize("internal", [ValueError("an array of the wrong shape"),

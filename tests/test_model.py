@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import pytest
@@ -12,6 +11,7 @@ from metdrive_sumo.model import (VARIANTS, CheckpointError, ModelConfig, build_m
                                  model_config, save_checkpoint)
 from metdrive_sumo.model.losses import temporal_guidance_loss
 
+MAX_OVERFIT_STEPS = 100  # about 25 are needed; a step budget, not a wall-clock one
 SMALL = {"image_hw": (32, 128), "bev_hw": (64, 64), "dropout": 0.0}  # lite layout, faster to test
 
 
@@ -168,8 +168,7 @@ def test_overfits_a_tiny_synthetic_dataset() -> None:
     batch = make_batch(model.config, 8, seed=1)
     optimizer = torch.optim.AdamW(model.parameters(), lr=3e-3)
     first = model.loss(batch)["l1"].item()
-    deadline = time.monotonic() + 15.0
-    while time.monotonic() < deadline:
+    for _ in range(MAX_OVERFIT_STEPS):
         losses = model.loss(batch)
         if losses["l1"].item() < 0.1:
             break

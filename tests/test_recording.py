@@ -5,8 +5,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import cv2
@@ -23,6 +21,8 @@ from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.sensors import RigConfig, SensorRig, TownGeometry
 from metdrive_sumo.types import Actors, Control, EgoState, Snapshot
 from metdrive_sumo.world.route import TARGET_RULES, with_target_rule
+
+AS_RECORDED = "junctions"  # the target rule of a route as world.route plans it, which the closed loop drives
 
 JOB = RouteJob(net="town02", seed=4, route_length_m=150.0, traffic="light")  # a 207 m route, about 28 s
 
@@ -148,7 +148,7 @@ def test_a_damaged_recording_gives_one_clear_error(recorded: tuple[Path, Capture
 def test_dataset_samples_have_the_model_shapes_and_future_poses_as_labels(
         recorded: tuple[Path, Capture, LoggingAgent]) -> None:
     path, capture, _ = recorded
-    dataset = EpisodeDataset(path.parent)
+    dataset = EpisodeDataset(path.parent, target_rule=AS_RECORDED)  # the BEV's target channel as the run drew it
     states = np.array(capture.rows)
     assert len(dataset) == len(states) - 4 * 5  # every frame with four waypoints 0.5 s ahead
     for index in (0, len(dataset) // 2, len(dataset) - 1):
@@ -184,7 +184,8 @@ def test_control_smoothing_is_a_causal_trailing_mean() -> None:
 def test_dataset_history_can_average_the_recorded_controls(recorded: tuple[Path, Capture, LoggingAgent]) -> None:
     path, capture, _ = recorded
     states = np.array(capture.rows)
-    dataset = EpisodeDataset(path.parent, history_len=4, history_dt_s=0.5, control_smoothing_rows=5)
+    dataset = EpisodeDataset(path.parent, history_len=4, history_dt_s=0.5, control_smoothing_rows=5,
+                             history_controls="recorded")
     index = len(dataset) // 2
     frame, history = int(dataset.frames[index]), dataset[index]["history"].numpy()
     rows = frame - 5 * np.arange(3, -1, -1)
@@ -321,12 +322,7 @@ def test_takeover_agent_alternates_seeded_stretches_and_flags_the_learners() -> 
     assert set(expert_runs.tolist()) == {30}
 
 
-def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", *args], cwd=cwd, capture_output=True,
-                          text=True, timeout=300)
-
-
-def test_cli_run_records_and_renders(tmp_path: Path) -> None:
+def test_cli_run_records_and_renders(cli, tmp_path: Path) -> None:
     done = cli("run", "--net", "town02", "--agent", "expert", "--seed", "4", "--route-length", "150", "--traffic",
                "light", "--quiet", "--record", "rec/ep.mcap", "--video", "ep.mp4", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
@@ -336,7 +332,7 @@ def test_cli_run_records_and_renders(tmp_path: Path) -> None:
     assert sorted(p.name for p in tmp_path.iterdir()) == ["ep.mp4", "rec", "runs"]
 
 
-def test_cli_collect_writes_one_episode_per_route_and_a_dataset(tmp_path: Path) -> None:
+def test_cli_collect_writes_one_episode_per_route_and_a_dataset(cli, tmp_path: Path) -> None:
     done = cli("collect", "--nets", "town02", "--routes", "2", "--route-length", "150", "--traffic", "light",
                "--seed", "4", "--workers", "2", "--out", "data", "--perturb", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
@@ -356,12 +352,9 @@ def test_cli_collect_writes_one_episode_per_route_and_a_dataset(tmp_path: Path) 
     (("collect", "--nets", "town02", "--out", "afile"), "afile"),
     (("collect", "--nets", "town02", "--out", "data", "--preset", "huge"), "invalid choice"),
 ])
-def test_bad_paths_give_one_error_line(tmp_path: Path, args: tuple[str, ...], message: str) -> None:
+def test_bad_paths_give_one_error_line(bad_input, tmp_path: Path, args: tuple[str, ...], message: str) -> None:
     (tmp_path / "afile").write_text("not a folder, not a recording")
-    done = cli(*args, cwd=tmp_path)
-    assert done.returncode == 2
-    lines = done.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], done.stderr
+    bad_input(*args, cwd=tmp_path, message=message)
     assert not (tmp_path / "x.mp4").exists() and not (tmp_path / "data").exists()
 
 

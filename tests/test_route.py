@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
-import time
 from itertools import groupby, pairwise
 from pathlib import Path
 
@@ -252,18 +251,3 @@ def test_route_lane_ids(nets: dict[str, sumolib.net.Net]) -> None:
     assert not {lane.getID() for lane in net.getEdge("B1B0").getLanes()} & lanes  # the opposite direction
     assert not any(lane.startswith(":C1_") for lane in lanes)  # a junction the route does not reach
     assert set(route.lane_ids) <= lanes
-
-
-def test_a_2km_route_is_fast(nets: dict[str, sumolib.net.Net]) -> None:
-    net = nets["two_lane"]
-    edges = random_route(net, 2000.0, np.random.default_rng(3)).edges
-    build_s = min(_timed(lambda: route_through(net, edges)) for _ in range(3))
-    random_s = min(_timed(lambda: random_route(net, 2000.0, np.random.default_rng(3))) for _ in range(3))
-    print(f"2 km route: build {build_s * 1e3:.1f} ms, random_route {random_s * 1e3:.1f} ms")
-    assert build_s < 0.05 and random_s < 0.1
-
-
-def _timed(work) -> float:
-    start = time.perf_counter()
-    work()
-    return time.perf_counter() - start

@@ -90,9 +90,10 @@ def test_geometry_has_every_layer_and_one_head_per_signalized_lane(town02):
         for c in lane.getOutgoing() if c.getTLSID()
     }
     assert set(geometry.heads.lane_ids) == signalized
-    states = {tls.getID(): len(tls.getConnections()) for tls in net.getTrafficLights()}
-    for tls_id, link in zip(geometry.heads.tls_ids, geometry.heads.link_index):
-        assert 0 <= link < max(states[tls_id], link + 1)
+    links = {tls.getID(): {(lane.getID(), index) for lane, _, index in tls.getConnections()}
+             for tls in net.getTrafficLights()}
+    for tls_id, lane_id, link in zip(geometry.heads.tls_ids, geometry.heads.lane_ids, geometry.heads.link_index):
+        assert (lane_id, int(link)) in links[tls_id]  # each head shows the signal of a link leaving its own lane
     poles = geometry.light_poles_boxes()
     assert poles.shape == (len(geometry.heads.pole_xy_m), 5) and np.all(poles[:, 3:] > 0)
     assert np.all(geometry.heads.z_m > 2.5)
@@ -278,7 +279,8 @@ def test_bad_configs_raise_clear_errors():
         BevConfig(max_count=0)
     with pytest.raises(ValueError, match="unknown sensor preset"):
         RigConfig.preset("huge")
-    assert dataclasses.replace(CameraConfig(), width_px=64).width_px == 64
+    with pytest.raises(ValueError, match="at least 8x8 px"):
+        dataclasses.replace(CameraConfig(), width_px=4)  # a config derived from a valid one is checked too
 
 
 def test_light_and_pole_are_seen_from_the_stop_line(town02, approach):

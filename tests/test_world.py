@@ -15,7 +15,7 @@ from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 from metdrive_sumo.types import Control, EgoState, Snapshot
 from metdrive_sumo.world.ego import BicycleModel, EgoParams
 from metdrive_sumo.world.sumo import SumoWorld
-from metdrive_sumo.world.traffic import population_for
+from metdrive_sumo.world.traffic import Population, population_for
 
 
 @dataclass
@@ -175,10 +175,10 @@ def test_population_grows_with_density() -> None:
     context = prepare(RouteJob(net="town05", seed=1, route_length_m=300.0))
     light, dense = population_for(context.net, "light"), population_for(context.net, "dense")
     assert dense.vehicles >= 150 and light.vehicles < dense.vehicles
-    assert population_for(context.net, "empty").vehicles == 0
+    assert 0 < light.pedestrians < dense.pedestrians  # pedestrians grow with density too
+    assert population_for(context.net, "empty") == Population(vehicles=0, pedestrians=0)
     with pytest.raises(ValueError, match="unknown traffic density"):
         population_for(context.net, "rush-hour")
-    assert np.isfinite(dense.pedestrians)
 
 
 def test_hitting_a_pedestrian_on_the_road_is_a_pedestrian_collision() -> None:
@@ -202,14 +202,22 @@ def test_hitting_a_pedestrian_on_the_road_is_a_pedestrian_collision() -> None:
 
 
 def test_a_vehicle_beside_the_ego_may_not_change_lanes_until_it_is_clear() -> None:
-    # town05 seed 0 starts on g33_g23 in lane 2, the only lane that turns into g23_g22
+    # a probe in the lane beside the ego's, on a route that only the ego's lane leads on to
     context = prepare(RouteJob(net="town05", seed=0, route_length_m=300.0))
     with SumoWorld(context.net_path, context.net, context.route, population_for(context.net, "empty"), 0) as world:
         snapshot = drive_then_stop(world, context, route_index=30)
-        assert snapshot.ego_lane_id == "g33_g23_2"
-        libsumo.route.add("probe_route", ["g33_g23", "g23_g22"])  # needs lane 2: it must change into the ego's
-        libsumo.vehicle.add("probe", "probe_route", typeID="car_red", departLane="1", departSpeed="0",
-                            departPos=str(libsumo.vehicle.getLanePosition("ego") - 1.0))
+        ego_lane = context.net.getLane(snapshot.ego_lane_id)
+        edge = ego_lane.getEdge()
+        next_edge = context.net.getEdge(context.route.edges[context.route.edges.index(edge.getID()) + 1])
+        leads_on = {lane.getID() for lane in edge.getLanes()
+                    if any(c.getToLane().getEdge() == next_edge for c in lane.getOutgoing())}
+        beside = [lane for lane in edge.getLanes()
+                  if abs(lane.getIndex() - ego_lane.getIndex()) == 1 and lane.getID() not in leads_on]
+        assert ego_lane.getID() in leads_on and beside, "the route must start where only the ego's lane leads on"
+        probe_lane, junction = beside[0], edge.getToNode().getID()
+        libsumo.route.add("probe_route", [edge.getID(), next_edge.getID()])  # it must change into the ego's lane
+        libsumo.vehicle.add("probe", "probe_route", typeID="car_red", departLane=str(probe_lane.getIndex()),
+                            departSpeed="0", departPos=str(libsumo.vehicle.getLanePosition("ego") - 1.0))
         libsumo.vehicle.setSpeed("probe", 0.0)
         lanes_beside, modes_beside = set(), set()
         for _ in range(100):  # 5 s side by side
@@ -221,8 +229,8 @@ def test_a_vehicle_beside_the_ego_may_not_change_lanes_until_it_is_clear() -> No
         for _ in range(300):
             world.step(Control(brake=1.0))
             lanes_after.append(libsumo.vehicle.getLaneID("probe"))
-    assert lanes_beside == {"g33_g23_1"} and modes_beside == {0}  # no lane changes while beside the ego
-    assert "g33_g23_2" in lanes_after or any(lane.startswith(":g23") for lane in lanes_after)
+    assert lanes_beside == {probe_lane.getID()} and modes_beside == {0}  # no lane changes while beside the ego
+    assert ego_lane.getID() in lanes_after or any(lane.startswith(f":{junction}_") for lane in lanes_after)
 
 
 def test_a_world_that_fails_after_sumo_started_closes_it_and_the_next_one_starts() -> None:
