@@ -1,10 +1,13 @@
-"""Closed-loop speed: simulated seconds per wall second of the expert loop, against bare SUMO stepping.
+"""Closed-loop speed: simulated seconds per wall second, split per part, against the bare cost.
 
-Runs one seeded 1 km route per town in dense traffic and splits the wall time into SUMO's own
-stepping (the bare cost: the same traffic in the same run) and everything the loop adds (ego
-dynamics, snapshot, expert, criteria).
+Runs one seeded 1 km route per town in dense traffic with the shipped METDrive-lite agent (or the
+expert) and prints, per policy step, the wall time of SUMO's own stepping, the snapshot reading,
+the agent's parts (rig, input building, forward, safety rules, controller) and the rest
+(ego dynamics, criteria, traffic upkeep). In the same run it replays every 10th policy step's
+recorded snapshot through a fresh rig and its recorded inputs through the agent's frozen network
+in a tight loop (the isolated costs), and prints loop wall / (bare SUMO + isolated forward + rig).
 
-    python bench/bench_loop.py [--towns town02 town05] [--seed 1]
+    python bench/bench_loop.py [--agent metdrive|expert] [--towns town02 town05] [--seed 1]
 """
 
 from __future__ import annotations
@@ -12,9 +15,19 @@ from __future__ import annotations
 import argparse
 import time
 
-from metdrive_sumo.agents.expert import ExpertAgent
+import numpy as np
+import torch
+
+from metdrive_sumo.agents.metdrive import MetDriveAgent
+from metdrive_sumo.agents.registry import AgentSpec, make_agent
+from metdrive_sumo.data.features import next_target
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+from metdrive_sumo.sensors.geometry import TownGeometry
+from metdrive_sumo.sensors.rig import SensorRig
+from metdrive_sumo.types import Control, Snapshot
 from metdrive_sumo.world.sumo import SumoWorld
+
+REPLAY_EVERY = 10  # policy steps
 
 
 class _KeepWorld:
@@ -26,25 +39,86 @@ class _KeepWorld:
     def on_end(self, *args: object) -> None: ...
 
 
+class _Recorded:
+    """The agent, keeping every REPLAY_EVERY-th step's snapshot and model inputs for the replay."""
+
+    def __init__(self, agent) -> None:
+        self.agent, self.name, self.steps, self.act_wall_s = agent, agent.name, 0, 0.0
+        self.snapshots: list[Snapshot] = []
+        self.inputs: list[dict[str, torch.Tensor]] = []
+
+    def reset(self, *args: object) -> None:
+        self.agent.reset(*args)
+
+    def act(self, snapshot: Snapshot) -> Control:
+        started_s = time.perf_counter()
+        control = self.agent.act(snapshot)
+        self.act_wall_s += time.perf_counter() - started_s
+        if self.steps % REPLAY_EVERY == 0 and isinstance(self.agent, MetDriveAgent):
+            self.snapshots.append(snapshot)
+            self.inputs.append(self.agent.last_inputs)
+        self.steps += 1
+        return control
+
+
+def best_mean_s(calls: list, passes: int = 3) -> float:
+    """The best over ``passes`` of the mean wall seconds per call of ``calls`` run back to back."""
+    best = float("inf")
+    for _ in range(passes):
+        started_s = time.perf_counter()
+        for call in calls:
+            call()
+        best = min(best, (time.perf_counter() - started_s) / len(calls))
+    return best
+
+
+def isolated_s(recorded: _Recorded, net) -> tuple[float, float]:
+    """(forward, rig) seconds per policy step, replayed out of the loop on the recorded steps."""
+    agent = recorded.agent
+    if not isinstance(agent, MetDriveAgent):
+        return 0.0, 0.0
+    driver = agent._drivers[0]
+    forward_s = best_mean_s([lambda inputs=inputs: driver(inputs) for inputs in recorded.inputs])
+    rig = SensorRig(agent.rig_config, TownGeometry.from_sumolib(net))
+    rng = np.random.default_rng(0)
+    route = agent._route
+    rig_s = best_mean_s([lambda s=s: rig.observe(s, rng, next_target(route, s.route_index)[0])
+                         for s in recorded.snapshots], passes=1)
+    return forward_s * len(agent._drivers), rig_s
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--agent", default="metdrive", choices=["metdrive", "expert"])
     parser.add_argument("--towns", nargs="+", default=["town02", "town05"])
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--route-length", type=float, default=1000.0)
     args = parser.parse_args()
-    print(f"{'town':8} {'vehicles':>8} {'sim s':>7} {'wall s':>7} {'sim/wall':>9} {'SUMO-only sim/wall':>19} "
-          f"{'loop/SUMO':>10}")
+    torch.set_num_threads(1)
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} thread, agent {args.agent}, dense traffic, "
+          f"seed {args.seed}, {args.route_length:.0f} m routes")
+    parts = ("SUMO", "snapshot", "rig", "inputs", "forward", "safety", "control", "rest")
+    print(f"\n{'town':7} {'veh':>4} {'sim s':>6} {'wall s':>6} {'x real':>6} | ms per policy step: "
+          + " ".join(f"{p:>8}" for p in parts) + f" {'total':>6} | isolated: {'fwd':>5} {'rig':>5} | loop/bare")
     for town in args.towns:
         job = RouteJob(net=town, seed=args.seed, route_length_m=args.route_length, traffic="dense")
         context = prepare(job)
-        keep = _KeepWorld()
+        keep, agent = _KeepWorld(), _Recorded(make_agent(AgentSpec(name=args.agent)))
         started_s = time.perf_counter()
-        record = run_route(job, ExpertAgent(), [keep], context)
+        record = run_route(job, agent, [keep], context)
         wall_s = time.perf_counter() - started_s
-        sumo_s = keep.world.sumo_step_wall_s
+        world, steps = keep.world, agent.steps
+        clock = getattr(agent.agent, "clock", None)  # the expert's whole act counts as control
+        agent_parts = clock.wall_s if clock else {"control": agent.act_wall_s}
+        split = {"SUMO": world.sumo_step_wall_s, "snapshot": world.snapshot_wall_s,
+                 **{p: agent_parts.get(p, 0.0) for p in parts[2:-1]}}
+        split["rest"] = wall_s - sum(split.values())
+        forward_s, rig_s = isolated_s(agent, context.net)
+        bare_s = world.sumo_step_wall_s + steps * (forward_s + rig_s)
         sim_s = record.duration_game_s
-        print(f"{town:8} {keep.world.traffic.population.vehicles:8d} {sim_s:7.1f} {wall_s:7.2f} {sim_s / wall_s:9.1f} "
-              f"{sim_s / sumo_s:19.1f} {wall_s / sumo_s:10.2f}")
+        print(f"{town:7} {world.traffic.population.vehicles:4d} {sim_s:6.1f} {wall_s:6.2f} {sim_s / wall_s:6.1f} | "
+              f"{'':19}" + " ".join(f"{split[p] / steps * 1e3:8.2f}" for p in parts)
+              + f" {wall_s / steps * 1e3:6.2f} | {'':9} {forward_s * 1e3:5.2f} {rig_s * 1e3:5.2f} | {wall_s / bare_s:9.2f}")
 
 
 if __name__ == "__main__":

@@ -26,6 +26,7 @@ A non-finite prediction brakes fully (the controller's rule); the agent counts i
 from __future__ import annotations
 
 import logging
+import time
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
@@ -81,6 +82,22 @@ def ego_record(snapshot: Snapshot, target_xy_m: np.ndarray, command: int) -> Ego
                      ego.brake, float(target_xy_m[0]), float(target_xy_m[1]), int(command))
 
 
+class PhaseClock:
+    """Wall seconds summed per named phase: ``lap(name)`` charges the time since the previous lap to ``name``."""
+
+    def __init__(self) -> None:
+        self.wall_s: dict[str, float] = {}
+        self._last_s = time.perf_counter()
+
+    def start(self) -> None:
+        self._last_s = time.perf_counter()
+
+    def lap(self, name: str) -> None:
+        now_s = time.perf_counter()
+        self.wall_s[name] = self.wall_s.get(name, 0.0) + now_s - self._last_s
+        self._last_s = now_s
+
+
 def mean_outputs(outputs: list[dict[str, torch.Tensor]]) -> dict[str, torch.Tensor]:
     """Ensemble members' outputs averaged key by key, each over the members that predict it."""
     keys = dict.fromkeys(key for output in outputs for key in output)
@@ -116,7 +133,8 @@ class MetDriveAgent:
     (x forward, y left, metres, ``waypoint_dt_s`` apart; NaN if the network produced NaN),
     ``last_inputs`` the batch of one the network read, ``last_outputs`` what the network returned
     (:class:`FrozenDriver`; with ``ensemble`` checkpoints, the members' mean) and ``last_result`` the
-    controller's :class:`ControlResult` (desired speed, creeping, safety stop, ...).
+    controller's :class:`ControlResult` (desired speed, creeping, safety stop, ...). ``clock.wall_s``
+    sums the episode's wall time per part of ``act``: rig, inputs, forward, safety (rules and LiDAR box), control.
     """
 
     def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0,
@@ -146,6 +164,7 @@ class MetDriveAgent:
         self.last_inputs: dict[str, torch.Tensor] | None = None
         self.last_outputs: dict[str, torch.Tensor] | None = None
         self.last_result: ControlResult | None = None
+        self.clock = PhaseClock()
 
     def _ensemble_member(self, path: Path) -> METDrive:
         """The network of another checkpoint of the same inputs and waypoints; CheckpointError if not."""
@@ -168,19 +187,26 @@ class MetDriveAgent:
         self._rng = np.random.default_rng(self.seed)
         self.non_finite_events = 0
         self.last_waypoints = self.last_inputs = self.last_outputs = self.last_result = None
+        self.clock = PhaseClock()
 
     def act(self, snapshot: Snapshot) -> Control:
+        self.clock.start()
         target_xy_m, command = next_target(self._route, snapshot.route_index)
         self._history.append(ego_record(snapshot, target_xy_m, command))
         frame = self._rig.observe(snapshot, self._rng, target_world_xy_m=target_xy_m)
+        self.clock.lap("rig")
         inputs = model_inputs(frame, list(self._history), self.config.history_len, self.spec, snapshot.ego.speed_mps)
+        self.clock.lap("inputs")
         if not self._drivers:
             self._drivers = [FrozenDriver(member, inputs) for member in self.members]
+            self.clock.start()  # tracing is not driving
         outputs = mean_outputs([driver(inputs) for driver in self._drivers])
+        self.clock.lap("forward")
         waypoints = outputs["waypoints"][0].numpy()
         path = outputs["path"][0].numpy() if "path" in outputs else None
         occupied = way_ahead_occupied(frame.lidar_xyzi, self.rig_config.lidar, snapshot.ego)
         light_stop, obstacle, clear = self._safety_rules(outputs, waypoints, snapshot.ego, frame.lidar_xyzi)
+        self.clock.lap("safety")
         result = waypoints_to_control(waypoints, snapshot.ego.speed_mps, self._controller,
                                       way_ahead_occupied=occupied or light_stop, must_stop=light_stop or obstacle,
                                       way_clear=clear and not occupied, path_ego=path)
@@ -190,6 +216,7 @@ class MetDriveAgent:
                 log.warning("%s: non-finite waypoints at t=%.1f s: full brake (counted in non_finite_events)",
                             self.name, snapshot.time_s)
         self.last_waypoints, self.last_inputs, self.last_outputs, self.last_result = waypoints, inputs, outputs, result
+        self.clock.lap("control")
         return result.control
 
     def _safety_rules(self, outputs: dict[str, torch.Tensor], waypoints: np.ndarray, ego: EgoState,

@@ -98,6 +98,7 @@ class SumoWorld:
         self._lane_keeping: set[str] = set()  # vehicles beside the ego, kept from changing lanes
         self._running = False
         self.sumo_step_wall_s = 0.0  # wall time spent inside SUMO's own stepping
+        self.snapshot_wall_s = 0.0  # wall time spent reading the snapshots
 
     def __enter__(self) -> SumoWorld:
         libsumo.start(self._sumo_command())
@@ -186,7 +187,9 @@ class SumoWorld:
         self._step_count += 1
         if self._step_count % self._steps_per_maintain == 0:
             self.traffic.maintain()
+        started_s = time.perf_counter()
         self._snapshot = self._read_snapshot()
+        self.snapshot_wall_s += time.perf_counter() - started_s
         self._keep_lanes_beside_ego(self._snapshot.actors)
         return self._snapshot
 
