@@ -141,7 +141,7 @@ def act_timings(sim_seconds: float) -> ActTimer:
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "untrained.pt"
         save_checkpoint(path, model, model.config, {INPUT_SPEC_KEY: InputSpec().to_dict()})
-        agent = MetDriveAgent(path, threads=1)
+        agent = MetDriveAgent(path)
     job = RouteJob(net="town02", seed=1, route_length_m=1000.0, traffic="dense")
     context = prepare(job)
     timer = ActTimer(agent, SensorRig(agent.rig_config, TownGeometry.from_sumolib(context.net)))

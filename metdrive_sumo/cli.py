@@ -144,6 +144,10 @@ def _run(args: argparse.Namespace) -> None:
 
     job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
                    traffic=args.traffic)
+    if args.agent != "expert":  # torch only where a learned agent drives
+        from metdrive_sumo.model.inference import use_driving_threads
+
+        use_driving_threads()
     agent = make_agent(agent_spec(args))
     recorder = _recorder(args, agent)  # bad paths fail before the net loads
     context = prepare(job)

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import logging
 import math
+from dataclasses import replace
 from pathlib import Path
 
+import cv2
 import numpy as np
 import pytest
 import torch
@@ -13,11 +15,15 @@ import torch
 from metdrive_sumo.agents.metdrive import MetDriveAgent, SafetyBox, way_ahead_occupied
 from metdrive_sumo.agents.registry import AGENTS, AgentSpec, default_checkpoint, make_agent
 from metdrive_sumo.control.pid import pure_pursuit_steer
+from metdrive_sumo.data.features import ego_records_to_array, history_features, smooth_controls, target_point_ego
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
-from metdrive_sumo.model import CheckpointError, build_model, save_checkpoint
-from metdrive_sumo.sensors import LidarConfig
+from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, save_checkpoint
+from metdrive_sumo.model.inference import FrozenDriver
+from metdrive_sumo.sensors import LidarConfig, SensorRig, TownGeometry
 from metdrive_sumo.training.spec import INPUT_SPEC_KEY, InputSpec
 from metdrive_sumo.types import Control, EgoState
+from metdrive_sumo.world.sumo import read_net
+from metdrive_sumo.world.towns import resolve_net
 
 JOB = RouteJob(net="town02", seed=1, route_length_m=300.0, traffic="dense")
 
@@ -44,7 +50,7 @@ class ControlLog:
         pass
 
 
-def drive(agent: MetDriveAgent, seconds: float) -> list[Control]:
+def drive(agent, seconds: float) -> list[Control]:
     log = ControlLog(seconds)
     with pytest.raises(EpisodeCut):
         run_route(JOB, agent, [log])
@@ -63,18 +69,11 @@ def write_checkpoint(path: Path, variant: str = "metdrive", nan: bool = False, s
     return path
 
 
-@pytest.fixture(autouse=True)
-def restore_threads():
-    """The agent sets torch's process-wide thread count (to 1); give the next test its own back."""
-    threads = torch.get_num_threads()
-    yield
-    torch.set_num_threads(threads)
-
-
 @pytest.mark.parametrize("variant", ["metdrive", "transfuser"])
 def test_an_untrained_agent_drives_town02_with_finite_controls(tmp_path: Path, variant: str) -> None:
+    threads = torch.get_num_threads()
     agent = make_agent(AgentSpec(variant, write_checkpoint(tmp_path / "untrained.pt", variant)))
-    assert agent.name == variant and torch.get_num_threads() == 1
+    assert agent.name == variant and torch.get_num_threads() == threads  # no process-wide setting changed
     controls = drive(agent, seconds=3.0)
     assert len(controls) >= 55  # 0.05 s steps
     values = np.array([[c.steer, c.throttle, c.brake] for c in controls])
@@ -114,8 +113,18 @@ def test_bad_checkpoints_give_one_clear_error(tmp_path: Path) -> None:
 
 
 def test_the_agent_steers_with_the_gain_its_checkpoint_was_trained_with(tmp_path: Path) -> None:
-    agent = make_agent(AgentSpec("metdrive", write_checkpoint(tmp_path / "g2.pt", spec=InputSpec(steer_gain=2.0))))
-    assert agent.controller_config.steer_gain == 2.0
+    """The shipped TransFuser weights (waypoint steering, no path head) under an input spec of steer gain
+    2 steer twice as hard: identical until the first step that steers at all (standing, the controller
+    does not), which then steers 2x."""
+    model, config, extra = load_checkpoint(default_checkpoint("transfuser"))
+    spec = InputSpec.from_checkpoint_extra(extra, "shipped")
+    assert spec.steer_gain == 1.0 and config.num_path_points == 0
+    save_checkpoint(tmp_path / "g2.pt", model, config, {INPUT_SPEC_KEY: replace(spec, steer_gain=2.0).to_dict()})
+    single, double = (drive(make_agent(AgentSpec("transfuser", path)), seconds=2.5)
+                      for path in (default_checkpoint("transfuser"), tmp_path / "g2.pt"))
+    first = next(i for i, control in enumerate(single) if control.steer != 0.0)
+    assert single[:first] == double[:first] and abs(single[first].steer) < 0.5
+    assert double[first].steer == pytest.approx(2.0 * single[first].steer, rel=1e-9)
 
 
 def test_a_path_head_agent_steers_along_its_predicted_path(tmp_path: Path) -> None:
@@ -196,3 +205,49 @@ def test_recording_a_learned_agent_renders_each_frame_once(tmp_path: Path, monke
     with Recorder(tmp_path / "episode.mcap", agent, agent.rig_config) as recorder, pytest.raises(EpisodeCut):
         run_route(JOB, agent, [recorder, log])
     assert recorder.frames >= 20 and len(renders) == recorder.frames  # the agent reads the recorder's render
+
+
+class InputLog:
+    """The agent, keeping each step's snapshot, history, inputs and outputs."""
+
+    def __init__(self, agent: MetDriveAgent) -> None:
+        self.agent, self.name, self.steps = agent, agent.name, []
+
+    def reset(self, *args) -> None:
+        self.agent.reset(*args)
+
+    def act(self, snapshot) -> Control:
+        control = self.agent.act(snapshot)
+        self.steps.append((snapshot, list(self.agent._history), self.agent.last_inputs, self.agent.last_outputs))
+        return control
+
+
+def reference_inputs(rgb: np.ndarray, bev: torch.Tensor, records: list, agent: MetDriveAgent) -> dict:
+    """The batch of one as the agent built it at commit 350465a: JPEG of a view, transposed, scaled."""
+    spec = agent.spec
+    _, jpeg = cv2.imencode(".jpg", rgb[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, spec.jpeg_quality])
+    image = cv2.imdecode(jpeg, cv2.IMREAD_COLOR)[..., ::-1].transpose(2, 0, 1).astype(np.float32)
+    image *= 1.0 / 255.0
+    states = smooth_controls(ego_records_to_array(records), spec.control_smoothing_rows)
+    sample = {"image": image, "bev": bev[0].numpy(),
+              "history": history_features(states, len(states) - 1, agent.config.history_len, spec.history_stride),
+              "target_point": target_point_ego(states, len(states) - 1), "speed_mps": np.float32(states[-1, 4])}
+    return {key: torch.as_tensor(np.asarray(value, dtype=np.float32))[None] for key, value in sample.items()}
+
+
+def test_the_agent_outputs_equal_the_reference_path_bit_for_bit_on_a_real_episode() -> None:
+    """The shipped agent's inputs and frozen-network outputs over 3 s of town02 dense traffic equal, to the
+    bit, those of the plain input path (reference_inputs) through a network frozen on its own."""
+    log = InputLog(make_agent(AgentSpec()))
+    drive(log, seconds=3.0)
+    agent = log.agent
+    rig = SensorRig(agent.rig_config, TownGeometry.from_sumolib(read_net(resolve_net(JOB.net))))
+    reference = None
+    for snapshot, records, inputs, outputs in log.steps:
+        expected = reference_inputs(rig.image(snapshot), inputs["bev"], records, agent)
+        reference = reference or FrozenDriver(agent.model, expected)
+        assert all(torch.equal(inputs[key], expected[key]) for key in expected)
+        expected_outputs = reference(expected)
+        assert outputs.keys() == expected_outputs.keys()
+        assert all(torch.equal(outputs[key], expected_outputs[key]) for key in outputs)
+    assert len(log.steps) >= 30 and float(log.steps[-1][2]["speed_mps"]) > 0.5  # it drove off

@@ -31,7 +31,6 @@ from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
-import cv2
 import numpy as np
 import sumolib
 import torch
@@ -40,7 +39,7 @@ from metdrive_sumo.agents.safety import (SafetyConfig, corridor_mask, lidar_evid
                                          obstacle_in_corridor)
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, ControlResult, waypoints_to_control
 from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, history_features, next_target,
-                                         smooth_controls, target_point_ego)
+                                         render_camera_input, smooth_controls, target_point_ego)
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint
 from metdrive_sumo.model.inference import FrozenDriver
 from metdrive_sumo.model.metdrive import METDrive
@@ -109,14 +108,8 @@ def model_inputs(frame: SensorFrame, records: list[EgoRecord], history_len: int,
     """A batch of one in the training sample layout, for the last of ``records`` (oldest first)."""
     states = smooth_controls(ego_records_to_array(records), spec.control_smoothing_rows)
     current = len(states) - 1
-    rgb = frame.rgb
-    if spec.jpeg_quality:
-        _, jpeg = cv2.imencode(".jpg", rgb[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, spec.jpeg_quality])
-        rgb = cv2.imdecode(jpeg, cv2.IMREAD_COLOR)[..., ::-1]
-    image = rgb.transpose(2, 0, 1).astype(np.float32)
-    image *= 1.0 / 255.0  # as data.dataset does, to the bit
     sample = {
-        "image": image,
+        "image": render_camera_input(frame.rgb, spec.jpeg_quality),
         "bev": frame.bev,
         "history": history_features(states, current, history_len, spec.history_stride),
         "target_point": target_point_ego(states, current),
@@ -128,7 +121,8 @@ def model_inputs(frame: SensorFrame, records: list[EgoRecord], history_len: int,
 class MetDriveAgent:
     """Drives with a trained checkpoint (any variant); ``reset`` once per episode.
 
-    ``threads`` sets torch's process-wide thread count (None leaves it). After each ``act``:
+    The agent leaves torch's process-wide thread count alone: a driving process sets it once where it
+    starts (:func:`~metdrive_sumo.model.inference.use_driving_threads`). After each ``act``:
     ``last_waypoints`` is the (K, 2) float32 prediction in the ego frame of that step's snapshot
     (x forward, y left, metres, ``waypoint_dt_s`` apart; NaN if the network produced NaN),
     ``last_inputs`` the batch of one the network read, ``last_outputs`` what the network returned
@@ -137,7 +131,7 @@ class MetDriveAgent:
     sums the episode's wall time per part of ``act``: rig, inputs, forward, safety (rules and LiDAR box), control.
     """
 
-    def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0,
+    def __init__(self, checkpoint: str | Path, name: str = "metdrive", seed: int = 0,
                  safety: bool = True, safety_config: SafetyConfig = SafetyConfig(),
                  aim_index: float = ControllerConfig.aim_index, lidar_brake: bool = True,
                  ensemble: tuple[str | Path, ...] = ()) -> None:
@@ -153,8 +147,6 @@ class MetDriveAgent:
         self.controller_config = ControllerConfig(step_dt_s=self.spec.policy_dt_s,
                                                   waypoint_dt_s=self.config.waypoint_dt_s, aim_index=aim_index,
                                                   steer_gain=self.spec.steer_gain)
-        if threads is not None:
-            torch.set_num_threads(threads)
         self.seed = seed
         self.safety, self.safety_config, self.lidar_brake = safety, safety_config, lidar_brake
         self._drivers: list[FrozenDriver] = []  # one per member, traced on the first step's inputs

@@ -183,9 +183,11 @@ def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite", perturba
         agent = PerturbedAgent(agent, job.seed, perturbation, job.policy_hz)
     if takeover is not None:
         from metdrive_sumo.agents.metdrive import MetDriveAgent  # torch: only where a learner drives
+        from metdrive_sumo.model.inference import use_driving_threads
 
+        use_driving_threads()
         # without the LiDAR brake, as the shipped recipe's DAgger round drove: the expert takes over anyway
-        learner = MetDriveAgent(takeover.checkpoint, threads=1, seed=job.seed, lidar_brake=False)
+        learner = MetDriveAgent(takeover.checkpoint, seed=job.seed, lidar_brake=False)
         agent = TakeoverAgent(agent, learner, job.seed, takeover, job.policy_hz)
     path = episode_path(out_dir, job, takeover)
     with Recorder(path, agent, RigConfig.preset(preset)) as recorder:

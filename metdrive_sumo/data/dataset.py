@@ -52,8 +52,8 @@ import zstandard
 
 from metdrive_sumo.control.pid import ControllerConfig
 from metdrive_sumo.data.episode import EpisodeInfo, decode_jpeg_rgb, read_episode
-from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, controller_controls, future_path,
-                                         future_waypoints, history_features, light_hazards, path_end_row,
+from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, camera_input, controller_controls,
+                                         future_path, future_waypoints, history_features, light_hazards, path_end_row,
                                          smooth_controls, target_point_ego, track_arc_m)
 from metdrive_sumo.training.recipe import TrainRecipe
 from metdrive_sumo.types import Route
@@ -347,9 +347,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
         states = self.states[self.starts[episode]:self.starts[episode + 1]]
         row = frame - int(self.starts[episode])
         a, b = files["camera_index"][frame:frame + 2]
-        bgr = cv2.imdecode(files["camera"][a:b], cv2.IMREAD_COLOR)
-        image = np.stack(cv2.split(bgr)[::-1]).astype(np.float32)  # (3, H, W) RGB; the fastest way measured
-        image *= 1.0 / 255.0
+        image = camera_input(cv2.imdecode(files["camera"][a:b], cv2.IMREAD_COLOR))
         a, b = files["bev_index"][frame:frame + 2]
         counts = np.frombuffer(files["unzstd"].decompress(files["bev"][a:b]), np.uint8)
         bev = counts.reshape(self.manifest["bev_shape_chw"]).astype(np.float32)

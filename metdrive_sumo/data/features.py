@@ -6,6 +6,8 @@ Per policy step the loop (or a recording) yields an `EgoRecord`. From a sequence
   is the unit vector to that step's target point in the *current* ego frame;
 - the target point in the current ego frame (metres, x forward, y left);
 - the future waypoints (labels): the ego's own future positions in the current ego frame;
+- the camera image input, (3, H, W) float32 RGB in [0, 1], from the JPEG a recording stores or, in the
+  closed loop, from a fresh render put through the same JPEG encoding (:func:`render_camera_input`);
 - the future path (labels of the path head): points a fixed distance apart along the ego's own future
   track, in the current ego frame. Unlike the waypoints they keep their spacing when the ego is slow,
   so steering from them does not weaken with speed (TransFuser++'s path checkpoints).
@@ -15,6 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, waypoints_to_control
@@ -25,6 +28,7 @@ HISTORY_FEATURES = ("theta_rad", "steer", "throttle", "dx", "dy")  # the tempora
 HISTORY_CONTROLS = ("controller", "recorded")  # where training takes the history's controls from
 
 __all__ = ["HISTORY_CONTROLS", "HISTORY_FEATURES", "EgoRecord", "ego_records_to_array", "history_features",
+           "encode_camera_jpeg", "camera_input", "render_camera_input",
            "target_point_ego", "future_waypoints", "track_arc_m", "future_path", "path_end_row",
            "next_target", "to_ego_frame", "smooth_controls",
            "controller_controls"]
@@ -54,6 +58,30 @@ def ego_records_to_array(records: list[EgoRecord]) -> np.ndarray:
 
 
 COLUMNS = {name: i for i, name in enumerate(EgoRecord.__dataclass_fields__)}
+
+
+def encode_camera_jpeg(rgb: np.ndarray, quality: int) -> np.ndarray:
+    """The JPEG bytes (uint8 array) of an (H, W, 3) uint8 RGB render, encoded as recordings store it (4:2:0)."""
+    ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [  # a contiguous copy encodes faster
+        cv2.IMWRITE_JPEG_QUALITY, quality, cv2.IMWRITE_JPEG_SAMPLING_FACTOR, cv2.IMWRITE_JPEG_SAMPLING_FACTOR_420])
+    if not ok:
+        raise ValueError(f"OpenCV could not encode a {rgb.shape} image as JPEG")
+    return jpeg
+
+
+def camera_input(bgr: np.ndarray) -> np.ndarray:
+    """The network's (3, H, W) float32 RGB image input in [0, 1] from a decoded (H, W, 3) uint8 BGR image."""
+    image = np.stack(cv2.split(bgr)[::-1]).astype(np.float32)  # the fastest way measured
+    image *= 1.0 / 255.0
+    return image
+
+
+def render_camera_input(rgb: np.ndarray, jpeg_quality: int) -> np.ndarray:
+    """The image input of a fresh (H, W, 3) uint8 RGB render, through JPEG at ``jpeg_quality`` as every
+    recorded training image went (0: the raw render)."""
+    if not jpeg_quality:
+        return camera_input(cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+    return camera_input(cv2.imdecode(encode_camera_jpeg(rgb, jpeg_quality), cv2.IMREAD_COLOR))
 
 
 def to_ego_frame(points_xy_m: np.ndarray, x_m: float, y_m: float, heading_rad: float) -> np.ndarray:

@@ -15,7 +15,6 @@ import math
 import os
 from pathlib import Path
 
-import cv2
 import foxglove
 import numpy as np
 from foxglove.channels import CompressedImageChannel, FrameTransformsChannel, PointCloudChannel, SceneUpdateChannel
@@ -26,7 +25,7 @@ from foxglove.messages import (Color, CompressedImage, CubePrimitive, FrameTrans
 
 from metdrive_sumo.agents.base import Agent
 from metdrive_sumo.data import episode as fmt
-from metdrive_sumo.data.features import next_target, to_ego_frame
+from metdrive_sumo.data.features import encode_camera_jpeg, next_target, to_ego_frame
 from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
 from metdrive_sumo.evaluation.runner import RouteJob
 from metdrive_sumo.evaluation.suite import net_label
@@ -191,9 +190,7 @@ class Recorder:
         stamp = _timestamp(log_time)
         target_xy, command = next_target(self._route, snapshot.route_index)
         rgb = self._rig.image(snapshot)
-        ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [
-            cv2.IMWRITE_JPEG_QUALITY, self.jpeg_quality,
-            cv2.IMWRITE_JPEG_SAMPLING_FACTOR, cv2.IMWRITE_JPEG_SAMPLING_FACTOR_420])  # 2.4x faster than a view
+        jpeg = encode_camera_jpeg(rgb, self.jpeg_quality)
         self._camera.log(CompressedImage(timestamp=stamp, frame_id="camera", data=jpeg.tobytes(), format="jpeg"),
                          log_time=log_time)
         points = np.ascontiguousarray(self._rig.scan(snapshot, self._rng), np.float32)

@@ -30,6 +30,10 @@ def random_route_jobs(nets: Iterable[str], routes_per_net: int, route_length_m: 
 
 
 def _run_job(job: RouteJob, agent: AgentSpec) -> RouteRecord:
+    if agent.name != "expert":  # torch only where a learned agent drives
+        from metdrive_sumo.model.inference import use_driving_threads
+
+        use_driving_threads()
     return run_route(job, make_agent(agent))
 
 

@@ -21,6 +21,14 @@ from torch import nn
 from .metdrive import METDrive
 
 
+DRIVING_THREADS = 1  # torch threads of a process that drives: route workers run in parallel, one per core
+
+
+def use_driving_threads() -> None:
+    """Set torch's (process-wide) thread count for driving; once, where a driving process starts."""
+    torch.set_num_threads(DRIVING_THREADS)
+
+
 AUX_OUTPUTS = {"occupancy_logits": "occupancy", "light_logits": "light"}  # model output -> driver output
 
 
