@@ -1,10 +1,15 @@
-"""Model speed on this CPU: batch-1 forward (lite, paper; 1 and 2 threads), lite training throughput,
-and the cost of a full training step relative to a forward pass alone.
+"""Model speed on this CPU: the shipped agent's forward on real closed-loop inputs, batch-1 forward
+(lite, paper; 1 and 2 threads), lite training throughput, and the cost of a full training step
+relative to a forward pass alone.
 
 Each measurement runs in a fresh interpreter (thread pools are not re-sized mid-process) and
-reports the best of several repeats, so other load on a shared machine inflates it least.
+reports the best of several repeats, so other load on a shared machine inflates it least. The
+first section drives the shipped METDrive-lite agent 5 s through town02 in dense traffic, keeps every
+policy step's inputs and times the agent's frozen network on them, one thread, as the loop runs it;
+with ``--backends`` also ONNX Runtime and OpenVINO (``pip install onnxruntime onnxscript openvino``)
+on the same inputs, with their largest difference from torch's outputs.
 
-    /work/venv/bin/python bench/bench_model.py [--train-batch 32] [--aux] [--path-points 10]
+    python bench/bench_model.py [--train-batch 32] [--aux] [--path-points 10] [--backends] [--real-only]
 
 ``--aux`` gives the models the auxiliary heads of ``checkpoints/metdrive-lite-aux.pt`` (occupancy and
 light, weight 1); ``--path-points`` the shipped model's path head (default 10; 0: none).
@@ -82,6 +87,90 @@ def measure(preset: str, threads: int, batch: int, train: bool, aux: bool, path_
     return result
 
 
+def recorded_inputs(seconds_s: float) -> tuple[object, list[dict[str, torch.Tensor]]]:
+    """The shipped agent after driving ``seconds_s`` of town02 dense traffic, and each policy step's inputs."""
+    from metdrive_sumo.agents.registry import AgentSpec, make_agent
+    from metdrive_sumo.evaluation.runner import RouteJob, run_route
+
+    class Stop(Exception):
+        pass
+
+    agent, inputs = make_agent(AgentSpec()), []
+    act = agent.act
+
+    def recording_act(snapshot):
+        if snapshot.time_s > seconds_s:
+            raise Stop
+        control = act(snapshot)
+        inputs.append(agent.last_inputs)
+        return control
+
+    agent.act = recording_act
+    try:
+        run_route(RouteJob(net="town02", seed=1, route_length_m=300.0, traffic="dense"), agent)
+    except Stop:
+        pass
+    return agent, inputs
+
+
+def measure_real(backends: bool) -> dict[str, float]:
+    """Runs in the worker process: ms per forward of the shipped agent's network on its real inputs."""
+    torch.set_num_threads(1)
+    agent, inputs = recorded_inputs(5.0)
+    driver = agent._drivers[0]
+    channels_last = [{**x, "image": x["image"].permute(0, 2, 3, 1).contiguous().permute(0, 3, 1, 2)} for x in inputs]
+    runs = {"torch frozen (the agent's driver)": lambda x: driver(x),
+            "torch frozen, image strided channels-last (as fed before)": None}
+    reference = [driver(x) for x in inputs]
+    result: dict[str, float] = {}
+    if backends:
+        runs.update(backend_runs(agent.model, driver, inputs, reference, result))
+    best = {name: float("inf") for name in runs}
+    for _ in range(5):  # interleaved, so a burst of other load hits all alike
+        for name, run in runs.items():
+            feed = channels_last if run is None else inputs
+            call = driver if run is None else run
+            started_s = time.perf_counter()
+            for x in feed:
+                call(x)
+            best[name] = min(best[name], (time.perf_counter() - started_s) / len(feed))
+    return {**result, **{f"{name} ms": seconds * 1e3 for name, seconds in best.items()}, "steps": len(inputs)}
+
+
+def backend_runs(model, driver, inputs, reference, result: dict[str, float]) -> dict:
+    """ONNX Runtime and OpenVINO sessions of the model, one thread each; their max |difference| from
+    torch's outputs go into ``result``."""
+    import tempfile
+    import warnings
+
+    import numpy as np
+    import onnxruntime
+    import openvino
+
+    from metdrive_sumo.model.inference import _PositionalInputs
+
+    wrapper = _PositionalInputs(model, driver.keys).eval()
+    example = tuple(inputs[0][key] for key in driver.keys)
+    with tempfile.TemporaryDirectory() as folder, warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        path = f"{folder}/model.onnx"
+        torch.onnx.export(wrapper, example, path, input_names=list(driver.keys), output_names=list(driver.outputs),
+                          dynamo=True, verbose=False)
+        options = onnxruntime.SessionOptions()
+        options.intra_op_num_threads = options.inter_op_num_threads = 1
+        session = onnxruntime.InferenceSession(path, options, providers=["CPUExecutionProvider"])
+    compiled = openvino.Core().compile_model(
+        openvino.convert_model(torch.jit.trace(wrapper, example, check_trace=False), example_input=example), "CPU",
+        {"INFERENCE_NUM_THREADS": 1, "PERFORMANCE_HINT": "LATENCY", "INFERENCE_PRECISION_HINT": "f32"})
+    request = compiled.create_infer_request()
+    runs = {"ONNX Runtime": lambda x: session.run(None, {key: x[key].numpy() for key in driver.keys}),
+            "OpenVINO": lambda x: list(request.infer([x[key].numpy() for key in driver.keys]).values())}
+    for name, run in runs.items():
+        result[f"{name} max |diff|"] = max(float(np.abs(np.asarray(out) - ref[key].numpy()).max())
+                                           for x, ref in zip(inputs, reference) for out, key in zip(run(x), driver.outputs))
+    return runs
+
+
 def in_subprocess(preset: str, threads: int, batch: int, train: bool, aux: bool, path_points: int) -> dict[str, float]:
     command = [sys.executable, __file__, "--worker", preset, str(threads), str(batch), str(int(train)), str(int(aux)),
                str(path_points)]
@@ -94,8 +183,14 @@ def main() -> None:
     parser.add_argument("--train-batch", type=int, default=32)
     parser.add_argument("--aux", action="store_true", help="with the occupancy and light heads")
     parser.add_argument("--path-points", type=int, default=10, help="points of the path head (0: none)")
+    parser.add_argument("--backends", action="store_true", help="also ONNX Runtime and OpenVINO on the real inputs")
+    parser.add_argument("--real-only", action="store_true", help="only the real-input section")
     parser.add_argument("--worker", nargs=6, help=argparse.SUPPRESS)
+    parser.add_argument("--real-worker", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.real_worker is not None:
+        print(json.dumps(measure_real(bool(args.real_worker))))
+        return
     if args.worker:
         preset, threads, batch, train, aux, path_points = args.worker
         print(json.dumps(measure(preset, int(threads), int(batch), bool(int(train)), bool(int(aux)), int(path_points))))
@@ -103,7 +198,17 @@ def main() -> None:
 
     heads = (", occupancy + light heads" if args.aux else "") + (f", {args.path_points}-point path head"
                                                                  if args.path_points else "")
-    print(f"torch {torch.__version__}, METDrive (variant metdrive{heads}), synthetic inputs, best of repeats")
+    print(f"torch {torch.__version__}; the shipped checkpoint on real inputs, then METDrive (variant metdrive{heads}) "
+          "on synthetic inputs; best of repeats")
+    command = [sys.executable, __file__, "--real-worker", str(int(args.backends))]
+    real = json.loads(subprocess.run(command, check=True, capture_output=True, text=True).stdout.strip().splitlines()[-1])
+    print(f"\nshipped METDrive-lite, batch 1, 1 thread, {real.pop('steps')} real closed-loop inputs (town02 dense, 5 s)")
+    torch_ms = real["torch frozen (the agent's driver) ms"]
+    for name, value in real.items():
+        ratio = f"  (x{torch_ms / value:.2f} of torch)" if name.endswith(" ms") else ""
+        print(f"  {name:60s} {value:10.3g}{ratio}")
+    if args.real_only:
+        return
     print("\nbatch-1 forward: eager (eval, inference_mode) and the agent's frozen TorchScript driver")
     for preset in ("lite", "paper"):
         for threads in (1, 2):
