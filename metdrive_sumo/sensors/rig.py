@@ -65,7 +65,8 @@ class SensorRig:
     @staticmethod
     @functools.lru_cache(maxsize=4)
     def shared(config: RigConfig, net: sumolib.net.Net) -> SensorRig:
-        """One rig per (config, net object) in this process."""
+        """One rig per (config, net object) in this process, so the agent and the recorder of a job share
+        it; at most 4 are kept (a long-lived worker's earlier jobs' towns are dropped)."""
         return SensorRig(config, TownGeometry.from_sumolib(net))
 
     def image(self, snapshot: Snapshot) -> np.ndarray:
