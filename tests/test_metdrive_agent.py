@@ -231,7 +231,7 @@ def reference_inputs(rgb: np.ndarray, bev: torch.Tensor, records: list, agent: M
     states = smooth_controls(ego_records_to_array(records), spec.control_smoothing_rows)
     sample = {"image": image, "bev": bev[0].numpy(),
               "history": history_features(states, len(states) - 1, agent.config.history_len, spec.history_stride),
-              "target_point": target_point_ego(states, len(states) - 1), "speed_mps": np.float32(states[-1, 4])}
+              "target_point": target_point_ego(states, len(states) - 1), "speed_mps": np.float32(records[-1].speed_mps)}
     return {key: torch.as_tensor(np.asarray(value, dtype=np.float32))[None] for key, value in sample.items()}
 
 

@@ -62,10 +62,8 @@ COLUMNS = {name: i for i, name in enumerate(EgoRecord.__dataclass_fields__)}
 
 def encode_camera_jpeg(rgb: np.ndarray, quality: int) -> np.ndarray:
     """The JPEG bytes (uint8 array) of an (H, W, 3) uint8 RGB render, encoded as recordings store it (4:2:0)."""
-    ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [  # a contiguous copy encodes faster
+    _, jpeg = cv2.imencode(".jpg", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [  # a contiguous copy encodes faster
         cv2.IMWRITE_JPEG_QUALITY, quality, cv2.IMWRITE_JPEG_SAMPLING_FACTOR, cv2.IMWRITE_JPEG_SAMPLING_FACTOR_420])
-    if not ok:
-        raise ValueError(f"OpenCV could not encode a {rgb.shape} image as JPEG")
     return jpeg
 
 
