@@ -26,11 +26,11 @@ A non-finite prediction brakes fully (the controller's rule); the agent counts i
 from __future__ import annotations
 
 import logging
+import time
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
-import cv2
 import numpy as np
 import sumolib
 import torch
@@ -39,7 +39,7 @@ from metdrive_sumo.agents.safety import (SafetyConfig, corridor_mask, lidar_evid
                                          obstacle_in_corridor)
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, ControlResult, waypoints_to_control
 from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, history_features, next_target,
-                                         smooth_controls, target_point_ego)
+                                         render_camera_input, smooth_controls, target_point_ego)
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint
 from metdrive_sumo.model.inference import FrozenDriver
 from metdrive_sumo.model.metdrive import METDrive
@@ -81,6 +81,22 @@ def ego_record(snapshot: Snapshot, target_xy_m: np.ndarray, command: int) -> Ego
                      ego.brake, float(target_xy_m[0]), float(target_xy_m[1]), int(command))
 
 
+class PhaseClock:
+    """Wall seconds summed per named phase: ``lap(name)`` charges the time since the previous lap to ``name``."""
+
+    def __init__(self) -> None:
+        self.wall_s: dict[str, float] = {}
+        self._last_s = time.perf_counter()
+
+    def start(self) -> None:
+        self._last_s = time.perf_counter()
+
+    def lap(self, name: str) -> None:
+        now_s = time.perf_counter()
+        self.wall_s[name] = self.wall_s.get(name, 0.0) + now_s - self._last_s
+        self._last_s = now_s
+
+
 def mean_outputs(outputs: list[dict[str, torch.Tensor]]) -> dict[str, torch.Tensor]:
     """Ensemble members' outputs averaged key by key, each over the members that predict it."""
     keys = dict.fromkeys(key for output in outputs for key in output)
@@ -92,14 +108,8 @@ def model_inputs(frame: SensorFrame, records: list[EgoRecord], history_len: int,
     """A batch of one in the training sample layout, for the last of ``records`` (oldest first)."""
     states = smooth_controls(ego_records_to_array(records), spec.control_smoothing_rows)
     current = len(states) - 1
-    rgb = frame.rgb
-    if spec.jpeg_quality:
-        _, jpeg = cv2.imencode(".jpg", rgb[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, spec.jpeg_quality])
-        rgb = cv2.imdecode(jpeg, cv2.IMREAD_COLOR)[..., ::-1]
-    image = rgb.transpose(2, 0, 1).astype(np.float32)
-    image *= 1.0 / 255.0  # as data.dataset does, to the bit
     sample = {
-        "image": image,
+        "image": render_camera_input(frame.rgb, spec.jpeg_quality),
         "bev": frame.bev,
         "history": history_features(states, current, history_len, spec.history_stride),
         "target_point": target_point_ego(states, current),
@@ -111,15 +121,17 @@ def model_inputs(frame: SensorFrame, records: list[EgoRecord], history_len: int,
 class MetDriveAgent:
     """Drives with a trained checkpoint (any variant); ``reset`` once per episode.
 
-    ``threads`` sets torch's process-wide thread count (None leaves it). After each ``act``:
+    The agent leaves torch's process-wide thread count alone: a driving process sets it once where it
+    starts (:func:`~metdrive_sumo.model.inference.use_driving_threads`). After each ``act``:
     ``last_waypoints`` is the (K, 2) float32 prediction in the ego frame of that step's snapshot
     (x forward, y left, metres, ``waypoint_dt_s`` apart; NaN if the network produced NaN),
     ``last_inputs`` the batch of one the network read, ``last_outputs`` what the network returned
     (:class:`FrozenDriver`; with ``ensemble`` checkpoints, the members' mean) and ``last_result`` the
-    controller's :class:`ControlResult` (desired speed, creeping, safety stop, ...).
+    controller's :class:`ControlResult` (desired speed, creeping, safety stop, ...). ``clock.wall_s``
+    sums the episode's wall time per part of ``act``: rig, inputs, forward, safety (rules and LiDAR box), control.
     """
 
-    def __init__(self, checkpoint: str | Path, name: str = "metdrive", threads: int | None = 1, seed: int = 0,
+    def __init__(self, checkpoint: str | Path, name: str = "metdrive", seed: int = 0,
                  safety: bool = True, safety_config: SafetyConfig = SafetyConfig(),
                  aim_index: float = ControllerConfig.aim_index, lidar_brake: bool = True,
                  ensemble: tuple[str | Path, ...] = ()) -> None:
@@ -135,8 +147,6 @@ class MetDriveAgent:
         self.controller_config = ControllerConfig(step_dt_s=self.spec.policy_dt_s,
                                                   waypoint_dt_s=self.config.waypoint_dt_s, aim_index=aim_index,
                                                   steer_gain=self.spec.steer_gain)
-        if threads is not None:
-            torch.set_num_threads(threads)
         self.seed = seed
         self.safety, self.safety_config, self.lidar_brake = safety, safety_config, lidar_brake
         self._drivers: list[FrozenDriver] = []  # one per member, traced on the first step's inputs
@@ -146,6 +156,7 @@ class MetDriveAgent:
         self.last_inputs: dict[str, torch.Tensor] | None = None
         self.last_outputs: dict[str, torch.Tensor] | None = None
         self.last_result: ControlResult | None = None
+        self.clock = PhaseClock()
 
     def _ensemble_member(self, path: Path) -> METDrive:
         """The network of another checkpoint of the same inputs and waypoints; CheckpointError if not."""
@@ -168,19 +179,26 @@ class MetDriveAgent:
         self._rng = np.random.default_rng(self.seed)
         self.non_finite_events = 0
         self.last_waypoints = self.last_inputs = self.last_outputs = self.last_result = None
+        self.clock = PhaseClock()
 
     def act(self, snapshot: Snapshot) -> Control:
+        self.clock.start()
         target_xy_m, command = next_target(self._route, snapshot.route_index)
         self._history.append(ego_record(snapshot, target_xy_m, command))
         frame = self._rig.observe(snapshot, self._rng, target_world_xy_m=target_xy_m)
+        self.clock.lap("rig")
         inputs = model_inputs(frame, list(self._history), self.config.history_len, self.spec, snapshot.ego.speed_mps)
+        self.clock.lap("inputs")
         if not self._drivers:
             self._drivers = [FrozenDriver(member, inputs) for member in self.members]
+            self.clock.start()  # tracing is not driving
         outputs = mean_outputs([driver(inputs) for driver in self._drivers])
+        self.clock.lap("forward")
         waypoints = outputs["waypoints"][0].numpy()
         path = outputs["path"][0].numpy() if "path" in outputs else None
         occupied = way_ahead_occupied(frame.lidar_xyzi, self.rig_config.lidar, snapshot.ego)
         light_stop, obstacle, clear = self._safety_rules(outputs, waypoints, snapshot.ego, frame.lidar_xyzi)
+        self.clock.lap("safety")
         result = waypoints_to_control(waypoints, snapshot.ego.speed_mps, self._controller,
                                       way_ahead_occupied=occupied or light_stop, must_stop=light_stop or obstacle,
                                       way_clear=clear and not occupied, path_ego=path)
@@ -190,6 +208,7 @@ class MetDriveAgent:
                 log.warning("%s: non-finite waypoints at t=%.1f s: full brake (counted in non_finite_events)",
                             self.name, snapshot.time_s)
         self.last_waypoints, self.last_inputs, self.last_outputs, self.last_result = waypoints, inputs, outputs, result
+        self.clock.lap("control")
         return result.control
 
     def _safety_rules(self, outputs: dict[str, torch.Tensor], waypoints: np.ndarray, ego: EgoState,
