@@ -1,8 +1,8 @@
 #!/bin/bash
 # DATA_DIR: a data folder outside the repo; DATA_DIR/tree: a checkout of the repo at the commit this ran on.
 : "${DATA_DIR:?set DATA_DIR}"
-# Session 18's light-head recipe (viewpoint poses up to the default 1 m), stages by hand, the expert
-# collect reused from session 20 (frame-identical across gains).
+# 2026-12-18-light-head's light-head recipe (viewpoint poses up to the default 1 m), stages by hand, the expert
+# collect reused from 2026-12-18-steer-gain2 (frame-identical across gains).
 export PYTHONPATH=$DATA_DIR/tree
 M=metdrive-sumo
 cd $DATA_DIR

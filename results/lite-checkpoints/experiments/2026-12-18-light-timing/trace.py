@@ -4,13 +4,13 @@
     ROUTE_SEED=2000 python trace.py ...               # the routes of `eval --seed 2000` (default 1000)
     LIDAR_BRAKE=1 python trace.py ...                 # the agent of `eval --lidar-brake`
     AIM_INDEX=1.0 python trace.py ...                 # the agent of `eval --aim-index 1.0`
-    ENSEMBLE=PT,PT python trace.py ...                # the agent of `eval --ensemble PT PT` (session 22)
+    ENSEMBLE=PT,PT python trace.py ...                # the agent of `eval --ensemble PT PT` (2026-12-18-ensemble3)
 
 Columns: time, route index, the ego's position (m) and heading (rad, 0 east, counter-clockwise),
 speed (m/s), the SUMO letter of the ego's next light and the distance to its stop line (m), the
 light head's output (nan without one), throttle, brake, steer, wp1 and wp3 (ego frame, m), the
 controller's desired speed (m/s), whether it creeps, the SUMO lane. Position, heading and wp3's
-lateral coordinate were added in session 22 (the traces before have none). The last line is the
+lateral coordinate were added in 2026-12-18-ensemble3 (the traces before have none). The last line is the
 route's infractions.
 """
 import os

@@ -1,8 +1,8 @@
 #!/bin/bash
 # DATA_DIR: a data folder outside the repo; DATA_DIR/tree: a checkout of the repo at the commit this ran on.
 : "${DATA_DIR:?set DATA_DIR}"
-# Session 15's shipped recipe (viewpoint shift 0.5) plus a path head of 10 points 1 m apart, steering along it;
-# stages by hand, the expert collect reused from session 20.
+# 2026-12-17-viewpoint-chain's shipped recipe (viewpoint shift 0.5) plus a path head of 10 points 1 m apart, steering along it;
+# stages by hand, the expert collect reused from 2026-12-18-steer-gain2.
 export PYTHONPATH=$DATA_DIR/tree
 M=metdrive-sumo
 cd $DATA_DIR

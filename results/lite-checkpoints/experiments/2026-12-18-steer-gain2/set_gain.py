@@ -1,4 +1,4 @@
-"""Copy a checkpoint with another controller steer gain in its input spec (the session-20 drive-time probes).
+"""Copy a checkpoint with another controller steer gain in its input spec (the 2026-12-18-steer-gain2 drive-time probes).
 
     python set_gain.py SRC.pt DST.pt GAIN     # e.g. checkpoints/metdrive-lite.pt shipped-at2.pt 2
 """

@@ -1,7 +1,7 @@
 #!/bin/bash
 # DATA_DIR: a data folder outside the repo; DATA_DIR/tree: a checkout of the repo at the commit this ran on.
 : "${DATA_DIR:?set DATA_DIR}"
-# The pipeline's stages by hand (its expert collect reused from session 20: frame-identical across gains),
+# The pipeline's stages by hand (its expert collect reused from 2026-12-18-steer-gain2: frame-identical across gains),
 # with the light head and viewpoint poses up to 1.5 m aside.
 export PYTHONPATH=$DATA_DIR/tree
 cd $DATA_DIR
