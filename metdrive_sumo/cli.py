@@ -13,12 +13,12 @@ from importlib.metadata import version
 from pathlib import Path
 from typing import TYPE_CHECKING, Sequence
 
-from rich.console import Console
 from rich.table import Table
 
 from metdrive_sumo.cli_options import (CliParser, HelpFormatter, UsageError, add_agent_options, add_command,
                                        add_recipe_options, add_route_set_options, add_traffic_options, agent_spec,
                                        positive_float, positive_int, train_recipe)
+from metdrive_sumo.console import make_console
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
@@ -28,7 +28,7 @@ from metdrive_sumo.training.recipe import TrainRecipe
 if TYPE_CHECKING:
     from metdrive_sumo.data.recorder import Recorder
 
-console = Console(soft_wrap=True)
+console = make_console()
 DAGGER_SEED_STRIDE = 1000  # pipeline DAgger round r collects its routes from seed + r * this
 
 
