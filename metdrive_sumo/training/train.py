@@ -29,6 +29,7 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from torch.utils.data import DataLoader, Subset
 
+from metdrive_sumo.console import make_console
 from metdrive_sumo.data.features import HISTORY_FEATURES
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
@@ -71,7 +72,7 @@ def train(data: TrainingData, out_dir: str | Path, recipe: TrainRecipe = TrainRe
     threads_before = torch.get_num_threads()
     torch.set_num_threads(threads or os.cpu_count() or 1)
     try:
-        return _train(data, out_dir, recipe, resume, workers, stop_after, Console(quiet=quiet), quiet)
+        return _train(data, out_dir, recipe, resume, workers, stop_after, make_console(quiet=quiet), quiet)
     finally:
         torch.set_num_threads(threads_before)
 
