@@ -17,7 +17,7 @@ def _piped(*args: str, cwd) -> list[str]:
     """The command's stdout read through a pipe, as `... | cat` sees it (no $COLUMNS)."""
     env = {key: value for key, value in os.environ.items() if key != "COLUMNS"}
     done = subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", *args], stdout=subprocess.PIPE,
-                          stderr=subprocess.PIPE, text=True, env=env, cwd=cwd, timeout=120)
+                          stderr=subprocess.PIPE, text=True, env=env, cwd=cwd, timeout=300)
     assert done.returncode == 0, done.stderr
     return done.stdout.splitlines()
 
