@@ -1,0 +1,1 @@
+"""Traffic-light failure-case studies: per-encounter logs and verdicts, staged encounters, signal faults."""
