@@ -67,7 +67,12 @@ class LightPhases:
 
 
 class LightStage:
-    """Loop callback that stages the route's first light as ``spec`` says."""
+    """Loop callback that stages the route's first light as ``spec`` says.
+
+    After ``on_start``: ``tls``, ``link`` (the ego's link index), ``states`` (the program's phase
+    states) and ``phases``; ``triggered`` and ``released`` tell whether the mid-approach action and
+    the release to green have happened; ``actions`` logs (time_s, what) of everything done.
+    """
 
     def __init__(self, spec: StageSpec) -> None:
         self.spec = spec
@@ -85,7 +90,7 @@ class LightStage:
                      if lg.programID == self._program)
         self.states = [phase.state for phase in logic.phases]
         self.phases = LightPhases.of(self.states, self.link)
-        self._triggered = self._released = self._moved = False
+        self.triggered = self.released = self._moved = False
         self._standing_since_s: float | None = None
         self._resume_s: float | None = None
         getattr(self, f"_start_{self.spec.kind}", lambda: None)()
@@ -93,16 +98,18 @@ class LightStage:
     def on_step(self, snapshot: Snapshot, control: Control, infractions: list) -> None:
         light, t_s = snapshot.ego_light, snapshot.time_s
         ours = light is not None and (light.tls_id, light.link_index) == (self.tls, self.link)
-        if ours and not self._triggered and 0.0 < light.distance_m <= self.spec.trigger_m:
-            self._triggered = True
+        if ours and not self.triggered and 0.0 < light.distance_m <= self.spec.trigger_m:
+            self.triggered = True
             getattr(self, f"_trigger_{self.spec.kind}", lambda: None)()
         speed = snapshot.ego.speed_mps
         self._moved |= speed > 1.0
-        self._standing_since_s = (self._standing_since_s if self._standing_since_s is not None else t_s) \
-            if self._moved and speed < STANDING_MPS else None
-        if (ours and not self._released and self._standing_since_s is not None
+        if not (self._moved and speed < STANDING_MPS):
+            self._standing_since_s = None
+        elif self._standing_since_s is None:
+            self._standing_since_s = t_s
+        if (ours and not self.released and self._standing_since_s is not None
                 and t_s - self._standing_since_s >= self.spec.wait_s):
-            self._released = True
+            self.released = True
             getattr(self, f"_release_{self.spec.kind}", lambda: None)()
         if self.spec.kind == "flashing_amber":
             half = self.spec.flash_period_s / 2

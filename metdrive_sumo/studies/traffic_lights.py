@@ -84,7 +84,7 @@ _FAMILY_KEYS = {"name": str, "stage": str, "towns": list, "seeds": list, "turn":
 _STAGE_KEYS = {f.name: f.type for f in fields(StageSpec) if f.name != "kind"}
 
 
-def _family_jobs(family: dict, where: str) -> list[StudyJob]:
+def _family_jobs(family: dict, where: str, nets: dict[str, sumolib.net.Net]) -> list[StudyJob]:
     for key, value in family.items():
         if key not in _FAMILY_KEYS and key not in _STAGE_KEYS:
             raise StudyError(f"{where}: unknown key '{key}'")
@@ -111,8 +111,9 @@ def _family_jobs(family: dict, where: str) -> list[StudyJob]:
             stage = StageSpec(family["stage"], **params)
         except (TypeError, ValueError) as error:
             raise StudyError(f"{where}: {error}") from error
-        net = read_net(resolve_net(town))
-        edges = staged_route_edges(net, seed, turn)
+        if town not in nets:
+            nets[town] = read_net(resolve_net(town))
+        edges = staged_route_edges(nets[town], seed, turn)
         route_id = f"{family['name']}-{town}-{seed}"
         jobs.append(StudyJob(RouteJob(net=town, seed=seed, route_id=route_id, edges=edges, traffic=traffic),
                              family["name"], stage, expect))
@@ -130,7 +131,9 @@ def study_jobs(path: str | Path) -> list[StudyJob]:
     families = data.get("family", [])
     if not families:
         raise StudyError(f"{path}: no [[family]] entries")
-    jobs = [job for index, family in enumerate(families) for job in _family_jobs(family, f"{path}: family[{index}]")]
+    nets: dict[str, sumolib.net.Net] = {}
+    jobs = [job for index, family in enumerate(families)
+            for job in _family_jobs(family, f"{path}: family[{index}]", nets)]
     return [StudyJob(RouteJob(**{**vars(job.route), "index": index}), job.family, job.stage, job.expect)
             for index, job in enumerate(jobs)]
 

@@ -56,8 +56,8 @@ class Timeline:
     @staticmethod
     def of(columns: dict) -> Timeline:
         gap = np.array([np.inf if g is None else g for g in columns["gap_ahead_m"]], float)
-        return Timeline(np.asarray(columns["time_s"], float), columns["state"], np.asarray(columns["distance_m"], float),
-                        np.asarray(columns["speed_mps"], float),
+        return Timeline(np.asarray(columns["time_s"], float), columns["state"],
+                        np.asarray(columns["distance_m"], float), np.asarray(columns["speed_mps"], float),
                         (gap > CLEAR_GAP_M) & ~np.asarray(columns["junction_busy"], bool))
 
 
