@@ -16,6 +16,7 @@ import libsumo
 
 from metdrive_sumo.studies.verdicts import GREEN_LETTERS
 from metdrive_sumo.types import RED_LETTERS, YELLOW_LETTERS, Control, Snapshot
+from metdrive_sumo.world.sumo import EGO_ID
 
 HOLD_S = 1.0e5  # a held phase outlasts every episode
 STANDING_MPS = 0.1
@@ -93,6 +94,7 @@ class LightStage:
         self.triggered = self.released = self._moved = False
         self._standing_since_s: float | None = None
         self._resume_s: float | None = None
+        self._clear_approach()
         getattr(self, f"_start_{self.spec.kind}", lambda: None)()
 
     def on_step(self, snapshot: Snapshot, control: Control, infractions: list) -> None:
@@ -120,6 +122,14 @@ class LightStage:
             self._hold(self.phases.release, None, "program resumed")
 
     def on_end(self, record) -> None: ...
+
+    def _clear_approach(self) -> None:
+        """Background vehicles between the ego and the stop line leave: the ego meets the light first in line."""
+        ego_m = libsumo.vehicle.getLanePosition(EGO_ID)
+        edge = libsumo.vehicle.getRoadID(EGO_ID)
+        for vid in libsumo.edge.getLastStepVehicleIDs(edge):
+            if vid != EGO_ID and libsumo.vehicle.getLanePosition(vid) > ego_m:
+                libsumo.vehicle.remove(vid)
 
     # ------------------------------------------------------------ light actions
     def _log(self, what: str) -> None:

@@ -162,5 +162,5 @@ def classify(t: Timeline) -> Verdict:
         "oscillating": reversals >= OSCILLATION_MIN_REVERSALS and per_min > OSCILLATION_PER_MIN,
     }
     kinds = tuple(kind for kind in KINDS if found.get(kind)) or ("correct",)
-    return Verdict(kinds[0], kinds, delay_s, round(stall_s, 3), reversals, round(per_min, 2),
+    return Verdict(kinds[0], kinds, None if delay_s is None else round(delay_s, 3), round(stall_s, 3), reversals, round(per_min, 2),
                    round(rms_jerk_mps3(t.time_s, t.speed_mps), 3))
