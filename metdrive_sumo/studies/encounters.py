@@ -71,7 +71,8 @@ def way_ahead(route: Route, snapshot: Snapshot, stop_index: int) -> tuple[float 
 
 def agent_heads(agent: object) -> dict[str, float]:
     """What a learned agent's heads said at its last step: the light hazard probability (a checkpoint
-    with a light head) and the controller's desired speed from the predicted waypoints."""
+    with a light head), the controller's desired speed from the predicted waypoints, and whether the
+    creep rule or a safety stop acted (1.0 / 0.0)."""
     heads = {}
     outputs = getattr(agent, "last_outputs", None)
     if outputs and "light" in outputs:
@@ -79,6 +80,8 @@ def agent_heads(agent: object) -> dict[str, float]:
     result = getattr(agent, "last_result", None)
     if result is not None:
         heads["desired_speed_mps"] = float(result.desired_speed_mps)
+        heads["creeping"] = float(result.creeping)
+        heads["safety_stop"] = float(result.safety_stop)
     return heads
 
 
