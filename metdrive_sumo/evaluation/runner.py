@@ -64,10 +64,11 @@ class EpisodeContext:
     route: Route
 
 
-def prepare(job: RouteJob) -> EpisodeContext:
-    """Resolve the net and plan the route (raises NetError / RouteError on bad input)."""
+def prepare(job: RouteJob, net: sumolib.net.Net | None = None) -> EpisodeContext:
+    """Resolve the net and plan the route (raises NetError / RouteError on bad input); ``net`` is the
+    job's net when the caller has already read it."""
     net_path = resolve_net(job.net)
-    net = read_net(net_path)
+    net = read_net(net_path) if net is None else net
     if job.edges:
         route = route_through(net, list(job.edges))
     else:
@@ -77,16 +78,26 @@ def prepare(job: RouteJob) -> EpisodeContext:
     return EpisodeContext(net_path, net, route)
 
 
+def job_world(job: RouteJob, context: EpisodeContext) -> SumoWorld:
+    """The job's world (not started yet: enter it): its town, route, traffic density and seed."""
+    return SumoWorld(context.net_path, context.net, context.route, population_for(context.net, job.traffic), job.seed,
+                     WorldConfig(step_length_s=job.step_length_s))
+
+
+def route_criteria(job: RouteJob, context: EpisodeContext, world: SumoWorld) -> RouteCriteria:
+    """The leaderboard criteria of the job's route in its started world."""
+    return RouteCriteria(context.route, route_lane_ids(context.net, context.route), world.static_obstacles,
+                         job.step_length_s)
+
+
 def run_route(job: RouteJob, agent: Agent, callbacks: list[Callback] = (),
               context: EpisodeContext | None = None, clock: Callable[[], float] = time.perf_counter) -> RouteRecord:
     """Drive one route to its end and return its leaderboard record."""
     context = context or prepare(job)
-    world_config = WorldConfig(step_length_s=job.step_length_s)
-    population = population_for(context.net, job.traffic)
+    world = job_world(job, context)
     started_s = clock()
-    with SumoWorld(context.net_path, context.net, context.route, population, job.seed, world_config) as world:
-        criteria = RouteCriteria(context.route, route_lane_ids(context.net, context.route),
-                                 world.static_obstacles, job.step_length_s)
+    with world:
+        criteria = route_criteria(job, context, world)
         agent.reset(context.net, context.route)
         for callback in callbacks:
             callback.on_start(job, world)
