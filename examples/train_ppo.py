@@ -3,7 +3,7 @@
     pip install -e '.[rl]'
     nice -n 10 python examples/train_ppo.py --timesteps 300000 --out results/gym
 
-Town02, light traffic, short seeded routes (250 m), one subprocess per env. The policy outputs
+Town02, light traffic, short seeded routes (200 m), one subprocess per env. The policy outputs
 (steer, pedal): pedal > 0 is throttle, pedal < 0 brake. The reward is the env's default, the gain
 of the route's driving score, so an episode's return is its driving score (percent) if it ends by
 the leaderboard's criteria; episodes are also cut (truncated) after ``--max-steps`` policy steps.
@@ -76,9 +76,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--timesteps", type=int, default=300_000)
     parser.add_argument("--envs", type=int, default=2, help="subprocesses, one env each")
-    parser.add_argument("--route-length-m", type=float, default=250.0)
+    parser.add_argument("--route-length-m", type=float, default=200.0)
     parser.add_argument("--traffic", default="light")
-    parser.add_argument("--max-steps", type=int, default=600, help="policy steps (0.1 s) before an episode is cut")
+    parser.add_argument("--max-steps", type=int, default=500, help="policy steps (0.1 s) before an episode is cut")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=Path("results/gym"), help="where the CSV and the PNG go")
     parser.add_argument("--save", type=Path, help="save the policy and its observation normaliser in this folder")
