@@ -10,7 +10,7 @@ from gymnasium.utils.env_checker import check_env
 import metdrive_sumo.envs
 from metdrive_sumo.agents.metdrive import MetDriveAgent
 from metdrive_sumo.agents.registry import default_checkpoint
-from metdrive_sumo.envs import ENV_ID, EnvOptionError, make_vec
+from metdrive_sumo.envs import ENV_ID, EnvError, make_vec
 from metdrive_sumo.envs.policy import CheckpointPolicy
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 from metdrive_sumo.types import Control
@@ -159,7 +159,7 @@ def test_a_second_env_in_one_process_closes_the_first_ones_world():
     first, second = (gymnasium.make(ENV_ID, **SHORT) for _ in range(2))
     first.reset(seed=1)
     second.reset(seed=2)
-    with pytest.raises(EnvOptionError, match="one simulation per process"):
+    with pytest.raises(EnvError, match="one simulation per process"):
         first.step(STRAIGHT_ON)
     second.step(STRAIGHT_ON)
     second.close()

@@ -14,11 +14,11 @@ from typing import Any
 
 import gymnasium
 
-from metdrive_sumo.envs.drive import ACTIONS, DriveEnv, EnvOptionError, StepOutcome, driving_score_gain
+from metdrive_sumo.envs.drive import ACTIONS, DriveEnv, EnvError, StepOutcome, driving_score_gain
 
 ENV_ID = "metdrive_sumo/Drive-v0"
 
-__all__ = ["ACTIONS", "ENV_ID", "DriveEnv", "EnvOptionError", "StepOutcome", "driving_score_gain", "make_vec"]
+__all__ = ["ACTIONS", "ENV_ID", "DriveEnv", "EnvError", "StepOutcome", "driving_score_gain", "make_vec"]
 
 if ENV_ID not in gymnasium.registry:
     gymnasium.register(id=ENV_ID, entry_point="metdrive_sumo.envs.drive:DriveEnv")
@@ -36,6 +36,6 @@ def make_vec(n: int, context: str = "spawn", **options: Any) -> gymnasium.vector
     ``envs.reset(seed=s)`` seeds env i with s + i.
     """
     if not isinstance(n, int) or n < 1:
-        raise EnvOptionError(f"make_vec needs n >= 1 environments, got {n!r}")
+        raise EnvError(f"make_vec needs n >= 1 environments, got {n!r}")
     DriveEnv(**options).close()
     return gymnasium.vector.AsyncVectorEnv([partial(_make, options)] * n, context=context)

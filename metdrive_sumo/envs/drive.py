@@ -56,8 +56,8 @@ from metdrive_sumo.world.traffic import DENSITIES, population_for
 ACTIONS = ("controls", "waypoints")
 
 
-class EnvOptionError(ValueError):
-    """A bad option of the environment."""
+class EnvError(ValueError):
+    """A bad option of the environment, or a call it cannot answer (a step after the end)."""
 
 
 @dataclass(frozen=True)
@@ -80,7 +80,7 @@ def driving_score_gain(outcome: StepOutcome) -> float:
 
 def _choice(name: str, value: object, known: tuple) -> None:
     if value not in known:
-        raise EnvOptionError(f"unknown {name} {value!r} (choose one of: {', '.join(map(str, known))})")
+        raise EnvError(f"unknown {name} {value!r} (choose one of: {', '.join(map(str, known))})")
 
 
 class DriveEnv(gym.Env):
@@ -99,14 +99,14 @@ class DriveEnv(gym.Env):
         _choice("action", action, ACTIONS)
         _choice("render_mode", render_mode, (*self.metadata["render_modes"], None))
         if not route_length_m > 0 or not history_len >= 1 or not num_waypoints >= 2 or not waypoint_dt_s > 0:
-            raise EnvOptionError(f"need route_length_m > 0, history_len >= 1, num_waypoints >= 2 and "
+            raise EnvError(f"need route_length_m > 0, history_len >= 1, num_waypoints >= 2 and "
                                  f"waypoint_dt_s > 0, got {route_length_m}, {history_len}, {num_waypoints}, "
                                  f"{waypoint_dt_s}")
         if not callable(reward_fn):
-            raise EnvOptionError(f"reward_fn must be callable, got {reward_fn!r}")
+            raise EnvError(f"reward_fn must be callable, got {reward_fn!r}")
         self.input_spec = input_spec or InputSpec(sensor_preset=sensors or "lite")
         if sensors is not None and self.input_spec.sensor_preset != sensors:
-            raise EnvOptionError(f"sensors={sensors!r} but input_spec has sensor_preset "
+            raise EnvError(f"sensors={sensors!r} but input_spec has sensor_preset "
                                  f"{self.input_spec.sensor_preset!r}")
         self.job = RouteJob(net=net, route_length_m=float(route_length_m), traffic=traffic,
                             policy_hz=1.0 / self.input_spec.policy_dt_s)
@@ -151,10 +151,10 @@ class DriveEnv(gym.Env):
 
     def step(self, action: np.ndarray) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
         if self._displaced:
-            raise EnvOptionError("another environment in this process was reset and closed this one's world "
+            raise EnvError("another environment in this process was reset and closed this one's world "
                                  "(libsumo runs one simulation per process): use metdrive_sumo.envs.make_vec")
         if self.world is None or self.criteria.finished or self._failure:
-            raise EnvOptionError("the episode has ended (or never began): call reset()")
+            raise EnvError("the episode has ended (or never began): call reset()")
         control = self._control(np.asarray(action, np.float64))
         completion_pct = self.criteria.route_completion_pct
         infractions: list[Infraction] = []
