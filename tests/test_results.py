@@ -46,7 +46,8 @@ def test_layout_has_exactly_the_leaderboard_keys() -> None:
     assert set(g["infractions"]) == set(INFRACTION_KEYS) and len(INFRACTION_KEYS) == 9
     assert g["meta"] == {"exceptions": [["RouteScenario_1", 1, "Failed - Agent got blocked"]]}
     for record in checkpoint["records"]:
-        assert set(record) == {"index", "route_id", "status", "scores", "infractions", "meta"}
+        # carla_garage's statistics_manager_local.py adds "timestamp", which its result parser needs
+        assert set(record) == {"index", "route_id", "status", "timestamp", "scores", "infractions", "meta"}
         assert set(record["meta"]) == {"duration_game", "duration_system", "route_length"}
         assert set(record["infractions"]) == set(INFRACTION_KEYS)
     assert checkpoint["progress"] == [2, 3]

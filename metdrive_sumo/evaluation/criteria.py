@@ -18,6 +18,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
+from datetime import datetime, timezone
 
 import numpy as np
 
@@ -142,6 +143,7 @@ class RouteCriteria:
         if not dt_s > 0:
             raise CriteriaError(f"dt_s must be > 0, got {dt_s}")
         self.route, self.config, self.dt_s = route, config, dt_s
+        self._started_utc = datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
         self._on_route_lanes = frozenset(on_route_lanes)
         self._obstacles = obstacles
         self._obstacle_ids = tuple(f"obstacle_{k}" for k in range(len(obstacles)))
@@ -359,4 +361,4 @@ class RouteCriteria:
         return RouteRecord(index=index, route_id=route_id, status=status, scores=scores,
                            infractions={key: tuple(value) for key, value in texts.items()},
                            duration_game_s=self.duration_game_s, duration_system_s=duration_system_s,
-                           route_length_m=self.route_length_m)
+                           route_length_m=self.route_length_m, timestamp=self._started_utc)

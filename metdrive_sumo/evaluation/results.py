@@ -81,6 +81,7 @@ def record_to_json(record: RouteRecord) -> dict[str, object]:
         "index": record.index,
         "route_id": record.route_id,
         "status": record.status,
+        "timestamp": record.timestamp,
         "scores": _scores_json(record.scores),
         "infractions": {key: list(record.infractions[key]) for key in INFRACTION_KEYS},
         "meta": {"duration_game": record.duration_game_s, "duration_system": record.duration_system_s,
@@ -163,6 +164,7 @@ def record_from_json(data: object, where: str) -> RouteRecord:
         duration_game_s=_number(meta, "duration_game", f"{where}.meta"),
         duration_system_s=_number(meta, "duration_system", f"{where}.meta"),
         route_length_m=_number(meta, "route_length", f"{where}.meta"),
+        timestamp=str(data.get("timestamp", "")),  # absent in leaderboard 1.0's own files
     )
 
 

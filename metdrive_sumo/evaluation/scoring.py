@@ -60,6 +60,7 @@ class RouteRecord:
     duration_game_s: float
     duration_system_s: float
     route_length_m: float
+    timestamp: str = ""  # when the route started (UTC, ISO 8601); carla_garage's parser needs one
 
     def __post_init__(self) -> None:
         if set(self.infractions) != set(INFRACTION_KEYS):
