@@ -1,0 +1,114 @@
+"""`metdrive-sumo report` on the results files of real short evaluations (the expert on two routes,
+METDrive-lite on one of them), checked against the records; and the leaderboard route file that
+lets CARLA tools read an evaluation folder."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import statistics
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from datetime import datetime
+from pathlib import Path
+
+import pytest
+
+from metdrive_sumo.evaluation.report import ReportError, load_run, write_report
+from metdrive_sumo.evaluation.route_xml import leaderboard_route_id, route_xml
+from metdrive_sumo.evaluation.runner import RouteJob
+from metdrive_sumo.evaluation.suite import random_route_jobs
+
+ROUTES = dict(routes_per_net=2, route_length_m=100.0, traffic="empty", seed=1)
+
+
+def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", *args], cwd=cwd, capture_output=True,
+                          text=True, timeout=600)
+
+
+@pytest.fixture(scope="module")
+def evals(tmp_path_factory) -> Path:
+    """Two real evaluation folders: expert/ (routes town02-0, town02-1) and metdrive/ (town02-0)."""
+    root = tmp_path_factory.mktemp("evals")
+    common = ("--nets", "town02", "--route-length", "100", "--traffic", "empty", "--seed", "1", "--workers", "2")
+    for agent, routes in (("expert", "2"), ("metdrive", "1")):
+        done = cli("eval", *common, "--agent", agent, "--routes", routes, "--out", agent, cwd=root)
+        assert done.returncode == 0, done.stderr
+    return root
+
+
+def records(folder: Path) -> list[dict]:
+    return json.loads((folder / "town02" / "simulation_results.json").read_text())["_checkpoint"]["records"]
+
+
+def test_report_table_matches_the_records(evals: Path, tmp_path: Path) -> None:
+    report = write_report([str(evals / "expert"), str(evals / "metdrive")], tmp_path / "report", "metdrive-sumo report")
+    expert, metdrive = report["agents"]
+    assert (expert["label"], metdrive["label"]) == ("expert", "metdrive")  # no manifest: the folder names
+    for summary, folder in ((expert, evals / "expert"), (metdrive, evals / "metdrive")):
+        recs = records(folder)
+        assert summary["routes"] == len(recs) and summary["seeds"] == 1 and summary["repetitions"] == [1]
+        assert summary["DS"]["mean"] == pytest.approx(statistics.fmean(r["scores"]["score_composed"] for r in recs))
+        assert summary["RC"]["mean"] == pytest.approx(statistics.fmean(r["scores"]["score_route"] for r in recs))
+        km = sum(r["scores"]["score_route"] / 100 * r["meta"]["route_length"] / 1000 for r in recs)
+        assert summary["km_driven"] == pytest.approx(km)
+        for key, per_km in summary["infractions_per_km"].items():
+            assert per_km == pytest.approx(sum(len(r["infractions"][key]) for r in recs) / km)
+        assert summary["towns"]["town02"]["held_out"] is True
+    (pair,) = report["paired"]
+    ds = {name: {r["route_id"]: r["scores"]["score_composed"] for r in records(evals / name)}
+          for name in ("expert", "metdrive")}
+    assert (pair["a"], pair["b"], pair["routes"]) == ("expert", "metdrive", 1)
+    assert pair["mean"] == pytest.approx(ds["expert"]["town02-0"] - ds["metdrive"]["town02-0"])
+    markdown = (tmp_path / "report" / "report.md").read_text()
+    assert f"| expert | 1 | 1 | 2 | {expert['DS']['mean']:.1f} |" in markdown
+    assert "town02 (held out)" in markdown and str(evals / "metdrive") in markdown
+    assert json.loads((tmp_path / "report" / "report.json").read_text())["agents"][0]["label"] == "expert"
+    for name in ("ds_per_agent.png", "ds_heatmap.png", "infractions.png"):
+        assert (tmp_path / "report" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_folders_with_one_label_are_checkpoints_of_one_variant(evals: Path, tmp_path: Path) -> None:
+    report = write_report([f"v={evals / 'expert'}", f"v={evals / 'metdrive'}"], tmp_path, "metdrive-sumo report")
+    (variant,) = report["agents"]
+    means = [statistics.fmean(r["scores"]["score_composed"] for r in records(evals / name))
+             for name in ("expert", "metdrive")]
+    assert (variant["seeds"], variant["spread_over"]) == (2, "training seeds")
+    assert variant["DS"]["mean"] == pytest.approx(statistics.fmean(means))
+    assert variant["DS"]["std"] == pytest.approx(statistics.stdev(means))
+    assert report["paired"] == []
+
+
+def test_a_manifest_names_the_column_and_is_cited(evals: Path, tmp_path: Path) -> None:
+    folder = shutil.copytree(evals / "metdrive", tmp_path / "run-7")
+    (folder / "manifest.json").write_text(json.dumps({"agent": "metdrive-lite", "checkpoint_sha256": "ab" * 32,
+                                                      "suite_hash": "cd" * 32, "repetitions": 1}))
+    report = write_report([str(folder)], tmp_path / "out", "metdrive-sumo report")
+    (source,) = report["agents"][0]["sources"]
+    assert report["agents"][0]["label"] == "metdrive-lite"
+    assert source["manifest"] == str(folder / "manifest.json") and source["checkpoint_sha256"] == "ab" * 32
+    assert "abababababababab" in (tmp_path / "out" / "report.md").read_text()
+
+
+def test_a_folder_without_results_is_refused(tmp_path: Path) -> None:
+    with pytest.raises(ReportError, match="no simulation_results.json"):
+        load_run(str(tmp_path))
+    with pytest.raises(ReportError, match="not an evaluation folder"):
+        load_run(str(tmp_path / "missing"))
+
+
+def test_records_carry_a_timestamp_and_the_route_file_maps_every_record(evals: Path) -> None:
+    recs = records(evals / "expert")
+    for record in recs:
+        datetime.strptime(record["timestamp"], "%Y-%m-%dT%H:%M:%SZ")
+    jobs = random_route_jobs(["town02"], **ROUTES)
+    routes = ET.fromstring(route_xml(jobs).split("\n", 1)[1]).findall("route")
+    assert [r.get("id") for r in routes] == [leaderboard_route_id(r["route_id"]) for r in recs] == ["020", "021"]
+    assert all(r.get("town") == "town02" and len(r.findall("waypoint")) >= 2 for r in routes)
+
+
+def test_route_ids_whose_digits_clash_are_refused() -> None:
+    with pytest.raises(ValueError, match="share the digits"):
+        route_xml([RouteJob(net="town02", route_id="town02-1"), RouteJob(net="town02", route_id="town021")])
