@@ -59,6 +59,15 @@ def _add_eval_parser(commands: argparse._SubParsersAction) -> None:
     evaluate.add_argument("--out", type=Path, default=Path("runs/eval"), help="results folder")
 
 
+def _add_report_parser(commands: argparse._SubParsersAction) -> None:
+    report = add_command(commands, "report", "evaluation folders side by side: markdown and JSON tables, PNG plots",
+                         _report)
+    report.add_argument("runs", nargs="+", metavar="RUN_DIR",
+                        help="evaluation folders; LABEL=DIR names one (folders with one label are checkpoints of "
+                             "one variant; default label: the manifest's agent, else the folder name)")
+    report.add_argument("--out", type=Path, required=True, help="folder of report.md, report.json and the plots")
+
+
 def _add_collect_parser(commands: argparse._SubParsersAction) -> None:
     collect = add_command(commands, "collect", "record expert episodes over many routes: the training dataset",
                        _collect)
@@ -125,7 +134,7 @@ def _add_nets_parser(commands: argparse._SubParsersAction) -> None:
     build.add_argument("names", nargs="*", help="towns to build (default: all)")
 
 
-SUBCOMMAND_PARSERS = (_add_run_parser, _add_eval_parser, _add_collect_parser, _add_train_parser, _add_pipeline_parser,
+SUBCOMMAND_PARSERS = (_add_run_parser, _add_eval_parser, _add_report_parser, _add_collect_parser, _add_train_parser, _add_pipeline_parser,
                       _add_render_parser, _add_nets_parser)  # one function per subcommand, in --help order
 
 
@@ -195,6 +204,7 @@ def _print_record(record: RouteRecord) -> None:
 
 def _eval(args: argparse.Namespace) -> None:
     from metdrive_sumo.agents.registry import make_agent
+    from metdrive_sumo.evaluation.route_xml import write_route_xml
     from metdrive_sumo.evaluation.runner import prepare
     from metdrive_sumo.evaluation.scenario import load_scenario
     from metdrive_sumo.evaluation.suite import SUMMARY_COLUMNS, random_route_jobs, run_jobs, summary_rows, write_summary
@@ -211,6 +221,8 @@ def _eval(args: argparse.Namespace) -> None:
         raise UsageError("eval needs --nets or --scenario")
     spec = agent_spec(args)
     make_agent(spec)  # a bad agent or checkpoint fails here, before any worker starts
+    for name in dict.fromkeys(map(group, jobs)):  # a leaderboard route file beside each results file
+        write_route_xml([job for job in jobs if group(job) == name], args.out / name / "routes.xml")
     console.print(f"{len(jobs)} routes, agent {args.agent}, {args.workers} workers")
     paths = run_jobs(jobs, spec, args.out, args.workers, lambda job, record: _print_record(record), group)
     rows = summary_rows(paths)
@@ -220,6 +232,18 @@ def _eval(args: argparse.Namespace) -> None:
     console.print(table)
     write_summary(args.out / "summary.md", "metdrive-sumo " + " ".join(sys.argv[1:]), rows)
     console.print(f"results: {args.out}")
+
+
+def _report(args: argparse.Namespace) -> None:
+    from metdrive_sumo.evaluation.report import write_report
+
+    report = write_report(args.runs, args.out, "metdrive-sumo " + " ".join(sys.argv[1:]))
+    table = Table("agent", "seeds", "routes", "DS", "RC", "IS")
+    for agent in report["agents"]:
+        table.add_row(agent["label"], str(agent["seeds"]), str(agent["routes"]), f"{agent['DS']['mean']:.1f}",
+                      f"{agent['RC']['mean']:.1f}", f"{agent['IS']['mean']:.3f}")
+    console.print(table)
+    console.print(f"report: {args.out / 'report.md'}")
 
 
 def _collect(args: argparse.Namespace) -> None:

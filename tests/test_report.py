@@ -15,12 +15,11 @@ from pathlib import Path
 
 import pytest
 
-from metdrive_sumo.evaluation.report import ReportError, load_run, write_report
+from metdrive_sumo.evaluation.report import write_report
+from metdrive_sumo.evaluation.results import Results, write_results
 from metdrive_sumo.evaluation.route_xml import leaderboard_route_id, route_xml
 from metdrive_sumo.evaluation.runner import RouteJob
-from metdrive_sumo.evaluation.suite import random_route_jobs
-
-ROUTES = dict(routes_per_net=2, route_length_m=100.0, traffic="empty", seed=1)
+from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, route_scores
 
 
 def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
@@ -44,7 +43,9 @@ def records(folder: Path) -> list[dict]:
 
 
 def test_report_table_matches_the_records(evals: Path, tmp_path: Path) -> None:
-    report = write_report([str(evals / "expert"), str(evals / "metdrive")], tmp_path / "report", "metdrive-sumo report")
+    done = cli("report", str(evals / "expert"), str(evals / "metdrive"), "--out", "report", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    report = json.loads((tmp_path / "report" / "report.json").read_text())
     expert, metdrive = report["agents"]
     assert (expert["label"], metdrive["label"]) == ("expert", "metdrive")  # no manifest: the folder names
     for summary, folder in ((expert, evals / "expert"), (metdrive, evals / "metdrive")):
@@ -65,7 +66,6 @@ def test_report_table_matches_the_records(evals: Path, tmp_path: Path) -> None:
     markdown = (tmp_path / "report" / "report.md").read_text()
     assert f"| expert | 1 | 1 | 2 | {expert['DS']['mean']:.1f} |" in markdown
     assert "town02 (held out)" in markdown and str(evals / "metdrive") in markdown
-    assert json.loads((tmp_path / "report" / "report.json").read_text())["agents"][0]["label"] == "expert"
     for name in ("ds_per_agent.png", "ds_heatmap.png", "infractions.png"):
         assert (tmp_path / "report" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
@@ -92,19 +92,22 @@ def test_a_manifest_names_the_column_and_is_cited(evals: Path, tmp_path: Path) -
     assert "abababababababab" in (tmp_path / "out" / "report.md").read_text()
 
 
-def test_a_folder_without_results_is_refused(tmp_path: Path) -> None:
-    with pytest.raises(ReportError, match="no simulation_results.json"):
-        load_run(str(tmp_path))
-    with pytest.raises(ReportError, match="not an evaluation folder"):
-        load_run(str(tmp_path / "missing"))
+def test_a_folder_without_results_is_one_error_line_and_no_report(tmp_path: Path) -> None:
+    (tmp_path / "empty").mkdir()
+    for folder, message in (("empty", "no simulation_results.json"), ("missing", "not an evaluation folder")):
+        done = cli("report", folder, "--out", "report", cwd=tmp_path)
+        lines = done.stderr.strip().splitlines()
+        assert done.returncode == 2 and len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0]
+        assert not (tmp_path / "report").exists()
 
 
 def test_records_carry_a_timestamp_and_the_route_file_maps_every_record(evals: Path) -> None:
+    """What carla_garage's result parser needs: a timestamp per record, and a route file whose ids are
+    the digits of the records' route ids (eval writes it beside the results file)."""
     recs = records(evals / "expert")
     for record in recs:
         datetime.strptime(record["timestamp"], "%Y-%m-%dT%H:%M:%SZ")
-    jobs = random_route_jobs(["town02"], **ROUTES)
-    routes = ET.fromstring(route_xml(jobs).split("\n", 1)[1]).findall("route")
+    routes = ET.parse(evals / "expert" / "town02" / "routes.xml").getroot().findall("route")
     assert [r.get("id") for r in routes] == [leaderboard_route_id(r["route_id"]) for r in recs] == ["020", "021"]
     assert all(r.get("town") == "town02" and len(r.findall("waypoint")) >= 2 for r in routes)
 
@@ -112,3 +115,21 @@ def test_records_carry_a_timestamp_and_the_route_file_maps_every_record(evals: P
 def test_route_ids_whose_digits_clash_are_refused() -> None:
     with pytest.raises(ValueError, match="share the digits"):
         route_xml([RouteJob(net="town02", route_id="town02-1"), RouteJob(net="town02", route_id="town021")])
+
+
+def _record(index: int, length_m: float, rc_pct: float, vehicle_collisions: int) -> RouteRecord:
+    infractions = {key: () for key in INFRACTION_KEYS} | {"collisions_vehicle": ("hit",) * vehicle_collisions}
+    scores = route_scores(rc_pct, {"collisions_vehicle": vehicle_collisions})
+    return RouteRecord(index, f"town05-{index}", "Completed", scores, infractions, 100.0, 10.0, length_m)
+
+
+def test_infractions_per_km_are_pooled_over_all_km_driven(tmp_path: Path) -> None:
+    """1 collision on a 1 km route driven fully, none on a 3 km route driven halfway: 1 / 2.5 km
+    (leaderboard 1.0 sums the per-route rates: 1 / 1 + 0 / 1.5 = 1.0)."""
+    path = tmp_path / "run" / "town05" / "simulation_results.json"
+    path.parent.mkdir(parents=True)
+    write_results(path, Results(total_routes=2, records=(_record(0, 1000.0, 100.0, 1), _record(1, 3000.0, 50.0, 0))))
+    (summary,) = write_report([str(tmp_path / "run")], tmp_path / "out", "metdrive-sumo report")["agents"]
+    assert summary["km_driven"] == pytest.approx(2.5)
+    assert summary["infractions_per_km"]["collisions_vehicle"] == pytest.approx(0.4)
+    assert summary["towns"]["town05"]["held_out"] and summary["DS"]["mean"] == pytest.approx((60.0 + 50.0) / 2)
