@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from metdrive_sumo.evaluation.longest6 import make_routes, suite_stats, suite_toml
-from metdrive_sumo.evaluation.results import write_text_atomic
+from metdrive_sumo.atomic import write_text_atomic
 
 
 def main() -> None:

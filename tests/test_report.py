@@ -23,6 +23,7 @@ from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, route
 
 
 def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    """`metdrive-sumo ARGS` in a fresh process (the module-scoped evaluations cannot use conftest's fixture)."""
     return subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", *args], cwd=cwd, capture_output=True,
                           text=True, timeout=600)
 
@@ -92,12 +93,10 @@ def test_a_manifest_names_the_column_and_is_cited(evals: Path, tmp_path: Path) -
     assert "abababababababab" in (tmp_path / "out" / "report.md").read_text()
 
 
-def test_a_folder_without_results_is_one_error_line_and_no_report(tmp_path: Path) -> None:
+def test_a_folder_without_results_is_one_error_line_and_no_report(tmp_path: Path, bad_input) -> None:
     (tmp_path / "empty").mkdir()
     for folder, message in (("empty", "no simulation_results.json"), ("missing", "not an evaluation folder")):
-        done = cli("report", folder, "--out", "report", cwd=tmp_path)
-        lines = done.stderr.strip().splitlines()
-        assert done.returncode == 2 and len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0]
+        bad_input("report", folder, "--out", "report", cwd=tmp_path, message=message)
         assert not (tmp_path / "report").exists()
 
 

@@ -28,7 +28,9 @@ from pathlib import Path
 
 import numpy as np
 
-from metdrive_sumo.evaluation.results import ResultsError, read_results, write_json_atomic, write_text_atomic
+from metdrive_sumo.atomic import write_text_atomic
+from metdrive_sumo.errors import UserError
+from metdrive_sumo.evaluation.results import ResultsError, read_results, write_json_atomic
 from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, driven_km
 
 HELD_OUT_TOWNS = ("town02", "town05")  # not in data.collect.TRAINING_TOWNS, as the paper's setting
@@ -39,7 +41,7 @@ _REPETITION = re.compile(r"_rep(\d+)$")
 _TOWN = re.compile(r"town\d+", re.IGNORECASE)
 
 
-class ReportError(ValueError):
+class ReportError(UserError):
     """An input folder the report cannot read; the message is one line."""
 
 

@@ -14,7 +14,8 @@ import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from pathlib import Path
 
-from metdrive_sumo.evaluation.results import write_text_atomic
+from metdrive_sumo.atomic import write_text_atomic
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.runner import RouteJob, prepare
 from metdrive_sumo.evaluation.suite import net_label
 
@@ -29,10 +30,10 @@ def route_xml(jobs: Sequence[RouteJob]) -> str:
     ids = [leaderboard_route_id(job.route_id) for job in jobs]
     for job, route_id in zip(jobs, ids):
         if not route_id:
-            raise ValueError(f"route id {job.route_id!r} has no digits: a leaderboard route file cannot name it")
+            raise UserError(f"route id {job.route_id!r} has no digits: a leaderboard route file cannot name it")
         if ids.count(route_id) > 1:
             clash = [job.route_id for job, other in zip(jobs, ids) if other == route_id]
-            raise ValueError(f"route ids {clash} share the digits {route_id!r}: a leaderboard route file "
+            raise UserError(f"route ids {clash} share the digits {route_id!r}: a leaderboard route file "
                              "cannot tell them apart")
     root = ET.Element("routes")
     for job, route_id in zip(jobs, ids):
