@@ -19,6 +19,7 @@ from rich.table import Table
 from metdrive_sumo.cli_options import (CliParser, HelpFormatter, UsageError, add_agent_options, add_command,
                                        add_recipe_options, add_route_set_options, add_traffic_options, agent_spec,
                                        positive_float, positive_int, train_recipe)
+from metdrive_sumo.data.live import DEFAULT_PORT as LIVE_PORT
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
@@ -26,6 +27,7 @@ from metdrive_sumo.sensors.rig import SENSOR_PRESETS
 from metdrive_sumo.training.recipe import TrainRecipe
 
 if TYPE_CHECKING:
+    from metdrive_sumo.data.live import LiveServer
     from metdrive_sumo.data.recorder import Recorder
 
 console = Console(soft_wrap=True)
@@ -46,7 +48,14 @@ def _add_run_parser(commands: argparse._SubParsersAction) -> None:
                      help="record the episode to this MCAP file (default: no recording)")
     run.add_argument("--video", type=Path, metavar="OUT.mp4",
                      help="render camera, BEV and map of the episode (default: no video)")
-    run.add_argument("--preset", choices=SENSOR_PRESETS, default="lite", help="sensor rig of --record / --video")
+    run.add_argument("--preset", choices=SENSOR_PRESETS, default="lite",
+                     help="sensor rig of --record / --video / --live")
+    run.add_argument("--live", action="store_true",
+                     help="serve the episode to the Foxglove app on a loopback WebSocket server, with the channels "
+                          "of --record (default: off)")
+    run.add_argument("--live-port", type=int, default=LIVE_PORT, metavar="PORT", help="port of --live (0: any free)")
+    run.add_argument("--realtime", action="store_true",
+                     help="with --live, pace the simulation to the wall clock (default: as fast as it runs)")
 
 
 def _add_eval_parser(commands: argparse._SubParsersAction) -> None:
@@ -146,15 +155,22 @@ def _run(args: argparse.Namespace) -> None:
 
     job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
                    traffic=args.traffic)
+    if args.realtime and not args.live:
+        raise UsageError("--realtime paces a --live episode: add --live")
+    live = _live_server(args)
     agent = make_agent(agent_spec(args))
-    recorder = _recorder(args, agent)  # bad paths fail before the net loads
+    recorder = _recorder(args, agent, live)  # bad paths fail before the net loads
     context = prepare(job)
     out_path = (args.out or Path("runs") / f"{net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
     console.print(f"{args.net}: route of {context.route.length_m:.0f} m, {args.traffic} traffic, seed {args.seed}, "
                   f"agent {args.agent}")
     callbacks = [] if args.quiet else [ProgressBar()]
+    if args.realtime:
+        from metdrive_sumo.data.live import RealtimePacer
+
+        callbacks.append(RealtimePacer())
     try:
-        with recorder or nullcontext():
+        with recorder or nullcontext(), live or nullcontext():
             record = run_route(job, agent, callbacks + ([recorder] if recorder else []), context)
         out_path.unlink(missing_ok=True)
         append_record(out_path, record, total_routes=1)
@@ -167,13 +183,25 @@ def _run(args: argparse.Namespace) -> None:
 
             console.print(f"video: {args.video} ({render(recorder.path, args.video)} frames)")
     finally:
-        if recorder and not args.record:
+        if recorder and recorder.path and not args.record:
             recorder.path.unlink(missing_ok=True)  # the temporary recording behind --video
 
 
-def _recorder(args: argparse.Namespace, agent: object) -> Recorder | None:
-    """A recorder for --record, or for --video alone one writing a temporary file next to the video."""
-    if not (args.record or args.video):
+def _live_server(args: argparse.Namespace) -> LiveServer | None:
+    """The server of --live, started before the net loads so that a viewer can connect at once."""
+    if not args.live:
+        return None
+    from metdrive_sumo.data.live import LiveServer
+
+    live = LiveServer(args.live_port)
+    console.print(f"live: open {live.app_url} in the Foxglove app, or connect it to {live.url}")
+    console.file.flush()
+    return live
+
+
+def _recorder(args: argparse.Namespace, agent: object, live: LiveServer | None) -> Recorder | None:
+    """A recorder for --record and/or --live, or for --video alone one writing a temporary file next to the video."""
+    if not (args.record or args.video or live):
         return None
     from metdrive_sumo.data.recorder import Recorder
     from metdrive_sumo.data.video import check_video_path
@@ -181,8 +209,8 @@ def _recorder(args: argparse.Namespace, agent: object) -> Recorder | None:
 
     if args.video:
         check_video_path(args.video)
-    path = args.record or args.video.with_name(f".{args.video.name}.mcap")
-    return Recorder(path, agent, RigConfig.preset(args.preset))
+    path = args.record or (args.video and args.video.with_name(f".{args.video.name}.mcap"))
+    return Recorder(path, agent, RigConfig.preset(args.preset), live=live)
 
 
 def _print_record(record: RouteRecord) -> None:

@@ -10,6 +10,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
+from mcap.reader import make_reader
 
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.data.collect import PerturbationConfig, PerturbedAgent, TakeoverAgent, TakeoverConfig
@@ -110,6 +111,28 @@ def test_round_trip_gives_back_the_recorded_arrays(recorded: tuple[Path, Capture
     assert episode.result["status"] == capture.record.status
     np.testing.assert_allclose(episode.route_xy_m, capture.route.points_xy_m, atol=1e-3)
     assert not list(path.parent.glob(".*.part"))
+
+
+def test_json_channels_carry_named_schemas_their_messages_follow(recorded: tuple[Path, Capture, LoggingAgent]) -> None:
+    """Each JSON channel's schema is named for what it holds and documents every field its messages have."""
+    kinds = {"number": (int, float), "integer": int, "string": str, "boolean": bool, "null": type(None), "array": list}
+    with recorded[0].open("rb") as stream:
+        reader = make_reader(stream)
+        summary = reader.get_summary()
+        schemas = {c.topic: summary.schemas[c.schema_id] for c in summary.channels.values()
+                   if c.message_encoding == "json"}
+        assert {t: s.name for t, s in schemas.items()} == {
+            "/ego": "metdrive.EgoState", "/target": "metdrive.RouteTarget", "/light": "metdrive.TrafficLight",
+            "/control": "metdrive.Control"}  # the expert predicts no /waypoints
+        for _, channel, message in reader.iter_messages(topics=list(schemas)):
+            schema = json.loads(schemas[channel.topic].data)
+            fields = json.loads(message.data)
+            assert set(fields) == set(schema["properties"]) == set(schema["required"]), channel.topic
+            for name, value in fields.items():
+                spec = schema["properties"][name]
+                assert spec["description"]
+                types = spec["type"] if isinstance(spec["type"], list) else [spec["type"]]
+                assert isinstance(value, tuple(kinds[t] for t in types)), (channel.topic, name, value)
 
 
 def test_targets_are_re_derived_from_the_rebuilt_route(recorded: tuple[Path, Capture, LoggingAgent]) -> None:

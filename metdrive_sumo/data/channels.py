@@ -127,9 +127,13 @@ def sensor_transforms(rig: RigConfig) -> list[FrameTransform]:
 
 
 class EpisodeChannels:
-    """The channels of one episode opened on a context, and the messages of each frame built and logged on them."""
+    """The episode's channels opened on a context, and the messages of each frame built and logged on them.
 
-    def __init__(self, context: foxglove.Context, rig: RigConfig, route: Route, frames_per_route_line: int) -> None:
+    They live as long as their context: a live server opens them once, before any viewer connects,
+    and every episode it serves logs on them (:meth:`start` each).
+    """
+
+    def __init__(self, context: foxglove.Context) -> None:
         self._camera = CompressedImageChannel(CAMERA, context=context)
         self._lidar = PointCloudChannel(LIDAR, context=context)
         self._tf = FrameTransformsChannel(TF, context=context)
@@ -138,16 +142,15 @@ class EpisodeChannels:
                                               context=context) for topic in JSON_SCHEMAS}
         self._lidar_fields = [PackedElementField(name=name, offset=4 * i, type=PackedElementFieldNumericType.Float32)
                               for i, name in enumerate(LIDAR_FIELDS)]
+
+    def start(self, rig: RigConfig, route: Route, frames_per_route_line: int) -> None:
+        """A new episode: its sensor mounts and its route (drawn every this many frames)."""
         self._static_transforms = sensor_transforms(rig)
         self._route_line = LinePrimitive(points=[Point3(x=float(x), y=float(y), z=0.1)
                                                  for x, y in route.points_xy_m[::2]],
                                          thickness=0.4, color=_color(ROUTE_RGBA))
         self._route, self._frames_per_route_line = route, frames_per_route_line
         self.frames = 0
-
-    def close(self) -> None:
-        for channel in (self._camera, self._lidar, self._tf, self._scene, *self._json.values()):
-            channel.close()
 
     def log_frame(self, snapshot: Snapshot, jpeg: bytes, lidar_xyzi: np.ndarray) -> int:
         """Log one frame: the snapshot the agent is about to act on with its rendered sensors. Returns its log time."""

@@ -1,9 +1,9 @@
 """Watching an episode live: a Foxglove WebSocket server carrying exactly the recording's channels.
 
-:class:`LiveServer` owns a foxglove context and serves it on loopback (subprotocol
-``foxglove.sdk.v1``); the :class:`~metdrive_sumo.data.recorder.Recorder` logs the episode's
-channels (:mod:`metdrive_sumo.data.channels`) on that context, beside its MCAP file if it writes
-one. Logging never waits for a viewer: foxglove-sdk queues up to ``backlog_messages`` messages per
+:class:`LiveServer` owns a foxglove context with the episode's channels
+(:mod:`metdrive_sumo.data.channels`, opened before any viewer connects) and serves it on loopback
+(subprotocol ``foxglove.sdk.v1``); the :class:`~metdrive_sumo.data.recorder.Recorder` logs every
+frame on them, and its MCAP file, if it writes one, hangs on the same context. Logging never waits for a viewer: foxglove-sdk queues up to ``backlog_messages`` messages per
 client and drops the oldest when a viewer falls behind, so a slow or absent viewer never slows the
 simulation (``python bench/bench_live.py`` measures it). :class:`RealtimePacer` is the loop
 callback that paces the simulation to the wall clock so that a person can follow it.
@@ -12,19 +12,24 @@ callback that paces the simulation to the wall clock so that a person can follow
 from __future__ import annotations
 
 import time
+from typing import TYPE_CHECKING
 
 import foxglove
 
-from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
-from metdrive_sumo.evaluation.runner import RouteJob
-from metdrive_sumo.types import Control, Snapshot
-from metdrive_sumo.world.sumo import SumoWorld
+from metdrive_sumo.data.channels import EpisodeChannels
+from metdrive_sumo.errors import UserError
+
+if TYPE_CHECKING:
+    from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
+    from metdrive_sumo.evaluation.runner import RouteJob
+    from metdrive_sumo.types import Control, Snapshot
+    from metdrive_sumo.world.sumo import SumoWorld
 
 DEFAULT_PORT = 8765
 BACKLOG_MESSAGES = 1024  # per viewer, about 10 s of frames; the oldest frame is dropped past it (foxglove's default)
 
 
-class LiveError(ValueError):
+class LiveError(UserError):
     """A live server that cannot be started (the port is taken, the host unknown)."""
 
 
@@ -34,6 +39,7 @@ class LiveServer:
     def __init__(self, port: int = DEFAULT_PORT, host: str = "127.0.0.1",
                  backlog_messages: int = BACKLOG_MESSAGES) -> None:
         self.context = foxglove.Context()
+        self.channels = EpisodeChannels(self.context)  # before any viewer: one advertisement, all subscribable
         try:
             self._server = foxglove.start_server(name="metdrive-sumo", host=host, port=port, context=self.context,
                                                  message_backlog_size=backlog_messages)

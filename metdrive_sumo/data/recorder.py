@@ -51,7 +51,6 @@ class Recorder:
         self.jpeg_quality = jpeg_quality
         self.frames = self.perturbed_frames = 0
         self._writer: foxglove.mcap.MCAPWriter | None = None
-        self._channels: EpisodeChannels | None = None
         self._part = None if self.path is None else self.path.with_name(f".{self.path.name}.part")
 
     def __enter__(self) -> Recorder:
@@ -72,14 +71,17 @@ class Recorder:
         self._rng = np.random.default_rng(job.seed)
         self._steps_per_frame = job.steps_per_action
         self._steps, self.frames, self.perturbed_frames, self._awaiting_control = 0, 0, 0, False
-        # the live server's context lives as long as the server; a file-only one as long as the episode
-        self._context = context = self.live.context if self.live else foxglove.Context()  # channels die with it
+        if self.live:  # its channels live as long as the server
+            context, self._channels = self.live.context, self.live.channels
+        else:  # as long as the episode
+            self._context = context = foxglove.Context()
+            self._channels = EpisodeChannels(context)
         if self._part is not None:
             self._part.unlink(missing_ok=True)
             self._writer = foxglove.open_mcap(self._part, context=context, writer_options=MCAPWriteOptions(
                 compression=MCAPCompression.Zstd, compression_threads=0))
             self._write_metadata(job, world)
-        self._channels = EpisodeChannels(context, self.rig_config, world.route, max(1, round(job.policy_hz)))
+        self._channels.start(self.rig_config, world.route, max(1, round(job.policy_hz)))
         self._capture(world.snapshot)
 
     def _write_metadata(self, job: RouteJob, world: SumoWorld) -> None:
@@ -117,9 +119,6 @@ class Recorder:
         if self._writer is not None:
             self._writer.close()
             self._writer = None
-        if self._channels is not None:
-            self._channels.close()  # a live viewer sees them unadvertised
-            self._channels = None
 
     def _capture(self, snapshot: Snapshot) -> None:
         """Render and log one frame: the snapshot the agent is about to act on."""
