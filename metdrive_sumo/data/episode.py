@@ -9,12 +9,15 @@ topic       schema                       content
 /lidar      foxglove.PointCloud          float32 x, y, z, intensity, frame ``lidar`` (x fwd, y left, z up)
 /tf         foxglove.FrameTransforms     map -> ego (box centre on the ground), ego -> camera, ego -> lidar
 /scene      foxglove.SceneUpdate         actors and the ego as cubes; the route as a line (once a second)
-/ego        JSON                         pose, speed and the inputs applied before this frame
-/target     JSON                         the route's target point (world and ego frame) and its command
-/light      JSON                         the light governing the ego (nulls when there is none)
-/control    JSON                         the control chosen on this frame and whether it was perturbed
-/waypoints  JSON                         the agent's predicted waypoints (ego frame), if it exposes them
+/ego        metdrive.EgoState (JSON)     pose, speed and the inputs applied before this frame
+/target     metdrive.RouteTarget (JSON)  the route's target point (world and ego frame) and its command
+/light      metdrive.TrafficLight (JSON) the light governing the ego (nulls when there is none)
+/control    metdrive.Control (JSON)      the control chosen on this frame and whether it was perturbed
+/waypoints  metdrive.Waypoints (JSON)    the agent's predicted waypoints (ego frame), if it exposes them
 =========== ============================ ================================================================
+
+The channels and their JSON schemas (every field with its units) are defined once in
+:mod:`metdrive_sumo.data.channels`, for the recording and the live server alike.
 
 Metadata records: ``episode`` (:class:`EpisodeInfo`), ``rig`` (the sensor configs as JSON),
 ``route`` (points, target points, commands as JSON) and, once the episode ended, ``result``.
