@@ -52,10 +52,11 @@ def _add_run_parser(commands: argparse._SubParsersAction) -> None:
                      help="sensor rig of --record / --video / --live")
     run.add_argument("--live", action="store_true",
                      help="serve the episode to the Foxglove app on a loopback WebSocket server, with the channels "
-                          "of --record (default: off)")
-    run.add_argument("--live-port", type=int, default=LIVE_PORT, metavar="PORT", help="port of --live (0: any free)")
+                          "of --record")
+    run.add_argument("--live-port", type=int, default=LIVE_PORT, metavar="PORT",
+                     help="port of --live; 0 picks a free one")
     run.add_argument("--realtime", action="store_true",
-                     help="with --live, pace the simulation to the wall clock (default: as fast as it runs)")
+                     help="with --live, pace the simulation to the wall clock (default: off, as fast as it runs)")
 
 
 def _add_eval_parser(commands: argparse._SubParsersAction) -> None:

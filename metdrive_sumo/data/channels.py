@@ -10,7 +10,7 @@ topic      schema                   content (units)                             
 /camera    foxglove.CompressedImage JPEG, frame ``camera`` (optical: x right, y down, z forward) 10 Hz
 /lidar     foxglove.PointCloud      float32 x, y, z (m), intensity (0-1), frame ``lidar``        10 Hz
 /tf        foxglove.FrameTransforms map -> ego (m, rad), ego -> camera, ego -> lidar             10 Hz
-/scene     foxglove.SceneUpdate     actors and the ego as cubes (m); the route line, once a s    10 Hz
+/scene     foxglove.SceneUpdate     actors and the ego as cubes (m); the route line (1 Hz)       10 Hz
 /ego       metdrive.EgoState        pose (m, rad), speed (m/s), steer angle (rad), inputs (0-1)  10 Hz
 /target    metdrive.RouteTarget     next target point, world and ego frame (m), its command      10 Hz
 /light     metdrive.TrafficLight    the light governing the ego, its SUMO letter, distance (m)   10 Hz
