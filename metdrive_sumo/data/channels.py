@@ -160,8 +160,9 @@ class EpisodeChannels:
         stamp = Timestamp(log_time // 1_000_000_000, log_time % 1_000_000_000)
         self._camera.log(CompressedImage(timestamp=stamp, frame_id="camera", data=jpeg, format="jpeg"),
                          log_time=log_time)
+        points = np.ascontiguousarray(lidar_xyzi, np.float32).tobytes()
         self._lidar.log(PointCloud(timestamp=stamp, frame_id="lidar", point_stride=4 * len(LIDAR_FIELDS),
-                                   fields=self._lidar_fields, data=np.ascontiguousarray(lidar_xyzi, np.float32).tobytes()), log_time=log_time)
+                                   fields=self._lidar_fields, data=points), log_time=log_time)
         ego_pose = FrameTransform(timestamp=stamp, parent_frame_id="map", child_frame_id="ego", rotation=yaw_quaternion(
             ego.heading_rad), translation=Vector3(x=ego.x_m, y=ego.y_m, z=0.0))
         self._tf.log(FrameTransforms(transforms=[ego_pose, *self._static_transforms]), log_time=log_time)

@@ -3,9 +3,10 @@
 :class:`LiveServer` owns a foxglove context with the episode's channels
 (:mod:`metdrive_sumo.data.channels`, opened before any viewer connects) and serves it on loopback
 (subprotocol ``foxglove.sdk.v1``); the :class:`~metdrive_sumo.data.recorder.Recorder` logs every
-frame on them, and its MCAP file, if it writes one, hangs on the same context. Logging never waits for a viewer: foxglove-sdk queues up to ``backlog_messages`` messages per
-client and drops the oldest when a viewer falls behind, so a slow or absent viewer never slows the
-simulation (``python bench/bench_live.py`` measures it). :class:`RealtimePacer` is the loop
+frame on them, and its MCAP file, if it writes one, hangs on the same context. Logging never
+waits for a viewer: foxglove-sdk queues up to ``backlog_messages`` messages per viewer and drops
+the oldest when one falls behind, so a slow or absent viewer never slows the simulation
+(``python bench/bench_live.py`` measures it). :class:`RealtimePacer` is the loop
 callback that paces the simulation to the wall clock so that a person can follow it.
 """
 

@@ -35,7 +35,7 @@ from metdrive_sumo.world.sumo import SumoWorld
 
 
 class Recorder:
-    """Callback writing `path` (.mcap, optional) and/or serving `live`: sensors, poses, scene, states at the policy rate.
+    """Callback writing `path` (.mcap) and/or serving `live`: sensors, poses, scene and states at the policy rate.
 
     The agent is asked, right after it acted on a frame, for ``last_waypoints`` ((K, 2) ego-frame
     predictions, optional), ``perturbed`` (bool, optional) and ``checkpoint`` (str, optional).
@@ -134,7 +134,8 @@ class Recorder:
         self._awaiting_control = False
         perturbed = bool(getattr(self.agent, "perturbed", False))
         self.perturbed_frames += perturbed
-        self._channels.log_decision(self._frame_log_time, control, perturbed, getattr(self.agent, "last_waypoints", None))
+        waypoints = getattr(self.agent, "last_waypoints", None)
+        self._channels.log_decision(self._frame_log_time, control, perturbed, waypoints)
 
 
 def _checked_path(path: Path) -> Path:
