@@ -6,21 +6,28 @@ viewer; `--live` with one viewer reading every message; `--live` with one viewer
 to everything and then never reads (a viewer on a slow link); `--live --record`. Viewers are
 separate processes (their CPU is not counted). Prints CPU seconds of this process (SUMO included;
 the machine is shared, so CPU time, not wall, the least of --repeats runs), the wall seconds, and
-what each viewer received.
+what each viewer received. Then a burst, far beyond any viewer's pace: --burst camera-sized
+messages (10 KB) logged back to back with no viewer, one reading viewer and one stalled viewer,
+with the time each log() call took.
 
     python bench/bench_live.py [--net town02] [--seed 1] [--route-length 600] [--traffic dense] [--repeats 2]
+                               [--burst 20000]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import subprocess
 import sys
 import tempfile
 import time
 from contextlib import ExitStack
 from pathlib import Path
+
+import numpy as np
+from foxglove.messages import CompressedImage
 
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.data.live import LiveServer
@@ -54,27 +61,58 @@ def viewer(url: str, stall: bool) -> None:
     print(json.dumps({"messages": messages, "MB": round(size / 1e6, 1)}), flush=True)
 
 
+def start_viewer(url: str, mode: str | None) -> subprocess.Popen | None:
+    """A viewer process ("reading" or "stalled") subscribed to everything at ``url``, or None."""
+    if mode is None:
+        return None
+    watcher = subprocess.Popen([sys.executable, __file__, "--viewer", url] + (["--stall"] if mode == "stalled" else []),
+                               stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    assert watcher.stdout.readline().strip() == "subscribed"
+    return watcher
+
+
+def release(watcher: subprocess.Popen | None) -> None:
+    """A stalled viewer reads again: what the server still holds for it, before the server stops."""
+    if watcher:
+        watcher.stdin.write("over\n")
+        watcher.stdin.flush()
+        time.sleep(2.0)
+
+
+def received(watcher: subprocess.Popen | None) -> str:
+    return watcher.communicate(timeout=120)[0].strip() if watcher else ""
+
+
+def burst(messages: int, viewer_mode: str | None) -> str:
+    """Log ``messages`` 10 KB camera messages back to back; the log() call times."""
+    payload = bytes(np.random.default_rng(0).integers(0, 256, 10_000, dtype=np.uint8))
+    with LiveServer(port=0) as server:
+        watcher = start_viewer(server.url, viewer_mode)
+        calls_s = np.empty(messages)
+        started_s = time.perf_counter()
+        for i in range(messages):
+            call_s = time.perf_counter()
+            server.channels._camera.log(CompressedImage(data=payload, format="jpeg"), log_time=i)
+            calls_s[i] = time.perf_counter() - call_s
+        total_s = time.perf_counter() - started_s
+        release(watcher)
+    return (f"{total_s:7.2f} {np.median(calls_s) * 1e6:9.1f} {np.percentile(calls_s, 99) * 1e6:9.1f} "
+            f"{calls_s.max() * 1e3:8.1f}  {received(watcher)}")
+
+
 def timed_route(job: RouteJob, live: bool, record: Path | None, viewer_mode: str | None) -> tuple[float, float, str]:
     """(CPU s, wall s, what the viewer received) of one route."""
     context = prepare(job)
     agent = ExpertAgent()
     with ExitStack() as stack:
         server = stack.enter_context(LiveServer(port=0)) if live else None
-        watcher = None
-        if viewer_mode:
-            watcher = subprocess.Popen([sys.executable, __file__, "--viewer", server.url] +
-                                       (["--stall"] if viewer_mode == "stalled" else []),
-                                       stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
-            assert watcher.stdout.readline().strip() == "subscribed"
+        watcher = start_viewer(server.url, viewer_mode) if live else None
         recorder = Recorder(record, agent, live=server) if record or live else None
         cpu_s, wall_s = time.process_time(), time.perf_counter()
         run_route(job, agent, [recorder] if recorder else [], context)
         cpu_s, wall_s = time.process_time() - cpu_s, time.perf_counter() - wall_s
-        if watcher:
-            watcher.stdin.write("over\n")  # a stalled viewer reads again: what the server still holds for it
-            watcher.stdin.flush()
-            time.sleep(2.0)
-    return cpu_s, wall_s, watcher.communicate(timeout=120)[0].strip() if watcher else ""
+        release(watcher)
+    return cpu_s, wall_s, received(watcher)
 
 
 def main() -> None:
@@ -84,6 +122,7 @@ def main() -> None:
     parser.add_argument("--route-length", type=float, default=600.0)
     parser.add_argument("--traffic", default="dense")
     parser.add_argument("--repeats", type=int, default=2, help="runs of each variant; the least CPU time counts")
+    parser.add_argument("--burst", type=int, default=20_000, help="messages of the burst")
     parser.add_argument("--viewer", metavar="URL", help=argparse.SUPPRESS)
     parser.add_argument("--stall", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -99,13 +138,21 @@ def main() -> None:
     print(f"{args.net} seed {args.seed}, {args.route_length:.0f} m, {args.traffic} traffic, expert")
     print(f"{'variant':28} {'cpu s':>7} {'/bare':>6} {'/record':>7} {'wall s':>7}  viewer received")
     bare_s = record_s = None
-    for name, live, record, viewer_mode in variants:
-        path = scratch / f"{len(name)}.mcap" if record else None
-        cpu_s, wall_s, received = min(timed_route(job, live, path, viewer_mode) for _ in range(args.repeats))
-        bare_s = bare_s or cpu_s
-        record_s = record_s or (cpu_s if record else None)
-        versus_record = f"{cpu_s / record_s:7.2f}" if record_s else f"{'':7}"
-        print(f"{name:28} {cpu_s:7.2f} {cpu_s / bare_s:6.2f} {versus_record} {wall_s:7.2f}  {received}", flush=True)
+    try:
+        for name, live, record, viewer_mode in variants:
+            path = scratch / f"{len(name)}.mcap" if record else None
+            cpu_s, wall_s, got = min(timed_route(job, live, path, viewer_mode) for _ in range(args.repeats))
+            bare_s = bare_s or cpu_s
+            record_s = record_s or (cpu_s if record else None)
+            versus_record = f"{cpu_s / record_s:7.2f}" if record_s else f"{'':7}"
+            print(f"{name:28} {cpu_s:7.2f} {cpu_s / bare_s:6.2f} {versus_record} {wall_s:7.2f}  {got}", flush=True)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+    print(f"\nburst of {args.burst} camera-sized messages (10 KB) logged back to back")
+    print(f"{'viewer':8} {'total s':>7} {'median us':>9} {'p99 us':>9} {'max ms':>8}  viewer received")
+    for viewer_mode in (None, "reading", "stalled"):
+        print(f"{viewer_mode or 'none':8} {burst(args.burst, viewer_mode)}", flush=True)
 
 
 if __name__ == "__main__":
