@@ -56,7 +56,14 @@ def _add_eval_parser(commands: argparse._SubParsersAction) -> None:
     evaluate.add_argument("--scenario", type=Path, help="a route suite in TOML (scenarios/; default: none)")
     add_agent_options(evaluate)
     add_route_set_options(evaluate, "routes per net")
-    evaluate.add_argument("--out", type=Path, default=Path("runs/eval"), help="results folder")
+    evaluate.add_argument("--repetitions", type=int, default=1, metavar="N",
+                          help="run every route N times, the traffic seed varied per repetition (the first "
+                               "repetition keeps the route's own seed)")
+    evaluate.add_argument("--out", type=Path, default=Path("runs/eval"),
+                          help="the run folder: manifest.json, ledger.jsonl, a results file per net or suite, "
+                               "summary.md; a folder that holds a run is never overwritten")
+    evaluate.add_argument("--resume", action="store_true",
+                          help="continue the stopped run in --out (same options); nothing that finished is rerun")
 
 
 def _add_collect_parser(commands: argparse._SubParsersAction) -> None:
@@ -141,7 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
 def _run(args: argparse.Namespace) -> None:
     from metdrive_sumo.agents.registry import make_agent
     from metdrive_sumo.evaluation.progress import ProgressBar
-    from metdrive_sumo.evaluation.results import append_record
+    from metdrive_sumo.evaluation.results import Results, check_writable_dir, write_results
     from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 
     job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
@@ -150,14 +157,14 @@ def _run(args: argparse.Namespace) -> None:
     recorder = _recorder(args, agent)  # bad paths fail before the net loads
     context = prepare(job)
     out_path = (args.out or Path("runs") / f"{net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
+    check_writable_dir(out_path.parent)  # before the route is driven, not after
     console.print(f"{args.net}: route of {context.route.length_m:.0f} m, {args.traffic} traffic, seed {args.seed}, "
                   f"agent {args.agent}")
     callbacks = [] if args.quiet else [ProgressBar()]
     try:
         with recorder or nullcontext():
             record = run_route(job, agent, callbacks + ([recorder] if recorder else []), context)
-        out_path.unlink(missing_ok=True)
-        append_record(out_path, record, total_routes=1)
+        write_results(out_path, Results(total_routes=1, records=(record,)))
         _print_record(record)
         console.print(f"results: {out_path}")
         if args.record:
@@ -194,31 +201,31 @@ def _print_record(record: RouteRecord) -> None:
 
 
 def _eval(args: argparse.Namespace) -> None:
-    from metdrive_sumo.agents.registry import make_agent
-    from metdrive_sumo.evaluation.runner import prepare
     from metdrive_sumo.evaluation.scenario import load_scenario
-    from metdrive_sumo.evaluation.suite import SUMMARY_COLUMNS, random_route_jobs, run_jobs, summary_rows, write_summary
+    from metdrive_sumo.evaluation.suite import (
+        SUMMARY_COLUMNS, crashed_lines, evaluate, random_route_jobs, summary_rows, write_summary,
+    )
 
     if args.scenario:
-        jobs = load_scenario(args.scenario)
-        for job in jobs:
-            prepare(job)  # every route must plan before any runs
-        group = lambda job: args.scenario.stem  # noqa: E731  one leaderboard file for the whole suite
+        routes, name = load_scenario(args.scenario), args.scenario.stem
+        group = lambda route: name  # noqa: E731  one leaderboard file for the whole suite
     elif args.nets:
-        jobs = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed)
-        group = lambda job: net_label(job.net)  # noqa: E731
+        routes, name = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed), "eval"
+        group = lambda route: net_label(route.net)  # noqa: E731
     else:
         raise UsageError("eval needs --nets or --scenario")
-    spec = agent_spec(args)
-    make_agent(spec)  # a bad agent or checkpoint fails here, before any worker starts
-    console.print(f"{len(jobs)} routes, agent {args.agent}, {args.workers} workers")
-    paths = run_jobs(jobs, spec, args.out, args.workers, lambda job, record: _print_record(record), group)
-    rows = summary_rows(paths)
+    command = "metdrive-sumo " + " ".join(sys.argv[1:])
+    console.print(f"{len(routes)} routes x {args.repetitions} repetitions, agent {args.agent}, {args.workers} workers")
+    outcome = evaluate(routes, name, agent_spec(args), args.out, group=group, repetitions=args.repetitions,
+                       workers=args.workers, resume=args.resume, console=console, command=command)
+    rows, crashed = summary_rows(outcome.ledger), crashed_lines(outcome.ledger)
     table = Table(*SUMMARY_COLUMNS)
     for row in rows:
         table.add_row(*row)
     console.print(table)
-    write_summary(args.out / "summary.md", "metdrive-sumo " + " ".join(sys.argv[1:]), rows)
+    for line in crashed:
+        console.print(f"[red]simulation crashed: {line}")
+    write_summary(args.out / "summary.md", command, rows, crashed)
     console.print(f"results: {args.out}")
 
 

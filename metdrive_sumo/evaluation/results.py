@@ -12,8 +12,8 @@ is written, so the file is consistent after every route.
 from __future__ import annotations
 
 import json
-from collections.abc import Sequence
-from dataclasses import dataclass, replace
+import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 
 from metdrive_sumo.atomic import write_text_atomic
@@ -49,11 +49,6 @@ class Results:
         indices = [r.index for r in self.records]
         if len(set(indices)) != len(indices) or any(i >= self.total_routes for i in indices):
             raise ValueError(f"record indices must be unique and < total_routes={self.total_routes}, got {indices}")
-
-    def with_record(self, record: RouteRecord) -> Results:
-        """These results with `record` added, replacing any record of the same index."""
-        kept = [r for r in self.records if r.index != record.index]
-        return replace(self, records=tuple(sorted([*kept, record], key=lambda r: r.index)))
 
     @property
     def complete(self) -> bool:
@@ -203,6 +198,13 @@ def results_from_json(data: object, source: str = "results") -> Results:
 
 
 # -------------------------------------------------------------------- files
+def check_writable_dir(path: str | Path) -> None:
+    """Create the folder `path` if needed and check a file can be made in it (raises OSError)."""
+    Path(path).mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryFile(dir=path):
+        pass
+
+
 def write_json_atomic(path: str | Path, data: object) -> None:
     """Write `data` as JSON atomically (atomic.write_text_atomic)."""
     write_text_atomic(path, json.dumps(data, indent=4, sort_keys=True, allow_nan=False))
@@ -224,28 +226,3 @@ def read_results(path: str | Path) -> Results:
         raise ResultsError(f"{path}: not valid JSON (line {error.lineno} column {error.colno}: {error.msg})") \
             from error
     return results_from_json(data, str(path))
-
-
-def append_record(path: str | Path, record: RouteRecord, total_routes: int,
-                  sensors: Sequence[str] = ()) -> Results:
-    """Add (or replace) one route's record in the results file, creating it if absent."""
-    if Path(path).exists():
-        results = read_results(path)
-        if results.total_routes != total_routes:
-            raise ResultsError(f"{path}: holds a run of {results.total_routes} routes, not {total_routes}")
-        if sensors:
-            results = replace(results, sensors=tuple(sensors))
-    else:
-        results = Results(total_routes=total_routes, sensors=tuple(sensors))
-    if record.index >= total_routes:
-        raise ResultsError(f"{path}: record index {record.index} is not below total_routes={total_routes}")
-    results = results.with_record(record)
-    write_results(path, results)
-    return results
-
-
-def stop_results(path: str | Path) -> Results:
-    """Mark the run ended: missing routes make it "Finished with missing data", not eligible."""
-    results = replace(read_results(path), stopped=True)
-    write_results(path, results)
-    return results

@@ -24,13 +24,16 @@ from metdrive_sumo.world.sumo import SumoWorld, WorldConfig, read_net
 from metdrive_sumo.world.towns import resolve_net
 from metdrive_sumo.world.traffic import population_for
 
+MAX_SEED = 2**31 - 1
+"""The largest seed SUMO's ``--seed`` takes (a C int; numpy also refuses negative seeds)."""
+
 
 @dataclass(frozen=True)
 class RouteJob:
     """Everything needed to run one route anywhere: plain, picklable, serialisable data."""
 
     net: str  # town name or path to a .net.xml / .xodr
-    seed: int = 0
+    seed: int = 0  # the random route's seed, and the traffic's unless traffic_seed is set
     route_id: str = "0"
     index: int = 0
     edges: tuple[str, ...] = ()  # an explicit route; empty = random route of route_length_m
@@ -38,6 +41,17 @@ class RouteJob:
     traffic: str = "dense"
     step_length_s: float = 0.05
     policy_hz: float = 10.0
+    traffic_seed: int | None = None  # SUMO's and the background traffic's seed (None: seed)
+
+    def __post_init__(self) -> None:
+        for name, value in (("seed", self.seed), ("traffic seed", self.traffic_seed)):
+            if value is not None and not 0 <= value <= MAX_SEED:
+                raise ValueError(f"route {self.route_id}: {name} {value} is outside what SUMO takes (0 to {MAX_SEED})")
+
+    @property
+    def world_seed(self) -> int:
+        """The seed of the simulation: SUMO's and the background traffic's."""
+        return self.seed if self.traffic_seed is None else self.traffic_seed
 
     @property
     def steps_per_action(self) -> int:
@@ -84,7 +98,7 @@ def run_route(job: RouteJob, agent: Agent, callbacks: list[Callback] = (),
     world_config = WorldConfig(step_length_s=job.step_length_s)
     population = population_for(context.net, job.traffic)
     started_s = clock()
-    with SumoWorld(context.net_path, context.net, context.route, population, job.seed, world_config) as world:
+    with SumoWorld(context.net_path, context.net, context.route, population, job.world_seed, world_config) as world:
         criteria = RouteCriteria(context.route, route_lane_ids(context.net, context.route),
                                  world.static_obstacles, job.step_length_s)
         agent.reset(context.net, context.route)

@@ -71,6 +71,12 @@ def load_scenario(path: Path) -> list[RouteJob]:
         length_m = float(route.get("length_m", 1000.0))
         if length_m <= 0:
             raise ScenarioError(f"{where}.length_m: must be positive")
-        jobs.append(RouteJob(net=route["net"], seed=route.get("seed", index), route_id=route.get("id", str(index)),
-                             index=index, edges=tuple(edges), route_length_m=length_m, traffic=traffic))
+        route_id = route.get("id", str(index))
+        if (first := next((job.index for job in jobs if job.route_id == route_id), None)) is not None:
+            raise ScenarioError(f"{where}.id: '{route_id}' is already the id of route[{first}]")
+        try:
+            jobs.append(RouteJob(net=route["net"], seed=route.get("seed", index), route_id=route_id,
+                                 index=index, edges=tuple(edges), route_length_m=length_m, traffic=traffic))
+        except ValueError as error:
+            raise ScenarioError(f"{where}: {error}") from error
     return jobs

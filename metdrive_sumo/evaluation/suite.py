@@ -1,95 +1,180 @@
-"""Many routes, in parallel worker processes (libsumo allows one simulation per process).
+"""A suite of routes × repetitions, evaluated on a run ledger: checked up front, resumable, interruptible.
 
-Each net gets its own leaderboard results file, updated atomically after every route, so an
-interrupted evaluation keeps every finished route.
+`evaluate` checks everything (options, routes, agent, the run folder) before any route runs,
+writes the manifest, then lets an executor (default: `pool.LocalPool`) drive the pending jobs while
+the leaderboard files are derived after every result. Ctrl-C stops within seconds and says what is
+done; `resume=True` continues a stopped run and reruns nothing that finished. The folder's files
+are described in `evaluation.ledger`.
 """
 
 from __future__ import annotations
 
-import multiprocessing
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Callable, Iterable
+
+import numpy as np
+from rich.console import Console
 
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
-from metdrive_sumo.evaluation.results import append_record, read_results, write_text_atomic
-from metdrive_sumo.evaluation.scoring import global_record
-from metdrive_sumo.evaluation.runner import RouteJob, run_route
-from metdrive_sumo.evaluation.scoring import RouteRecord
+from metdrive_sumo.evaluation.ledger import Job, Ledger, build_manifest, job_id, write_results_files
+from metdrive_sumo.evaluation.pool import Executor, LocalPool
+from metdrive_sumo.evaluation.results import write_text_atomic
+from metdrive_sumo.evaluation.runner import MAX_SEED, RouteJob, prepare
+from metdrive_sumo.evaluation.scoring import RouteRecord, global_record
+from metdrive_sumo.evaluation.suite_progress import SuiteProgress
 
-
-def random_route_jobs(nets: Iterable[str], routes_per_net: int, route_length_m: float, traffic: str,
-                      seed: int) -> list[RouteJob]:
-    """`routes_per_net` seeded random routes on each net; route i of a net uses seed `seed + i`."""
-    jobs = []
-    for net in nets:
-        for i in range(routes_per_net):
-            jobs.append(RouteJob(net=net, seed=seed + i, route_id=f"{net}-{i}", index=i,
-                                 route_length_m=route_length_m, traffic=traffic))
-    return jobs
-
-
-def _run_job(job: RouteJob, agent: AgentSpec) -> RouteRecord:
-    return run_route(job, make_agent(agent))
-
-
-def run_jobs(jobs: list[RouteJob], agent: AgentSpec, out_dir: Path, workers: int = 2,
-             on_record: Callable[[RouteJob, RouteRecord], None] = lambda job, record: None,
-             group: Callable[[RouteJob], str] = lambda job: net_label(job.net)) -> dict[str, Path]:
-    """Run every job with a fresh ``agent`` each; one results file per group (default: per net),
-    returned by group name."""
-    totals: dict[str, int] = {}
-    for job in jobs:
-        totals[group(job)] = totals.get(group(job), 0) + 1
-    paths = {name: out_dir / name / "simulation_results.json" for name in totals}
-    for path in paths.values():
-        path.unlink(missing_ok=True)  # a new run starts a new results file
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context, max_tasks_per_child=1) as pool:
-        pending: dict[Future[RouteRecord], RouteJob] = {pool.submit(_run_job, job, agent): job
-                                                    for job in jobs}
-        while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for future in done:
-                job = pending.pop(future)
-                record = future.result()
-                append_record(paths[group(job)], record, totals[group(job)])
-                on_record(job, record)
-    return paths
-
-
-SUMMARY_COLUMNS = ("net", "routes", "DS", "RC", "IS", "collisions", "red lights", "blocked", "timeouts",
-                   "deviations")
-
-
-def summary_rows(paths: dict[str, Path]) -> list[tuple[str, ...]]:
-    """One row per net (and a mean row) from the results files: leaderboard scores and infraction counts."""
-    rows, all_records = [], []
-    for net, path in paths.items():
-        records = read_results(path).records
-        all_records.extend(records)
-        rows.append(_row(net, records))
-    if len(paths) > 1:
-        rows.append(_row("all", all_records))
-    return rows
-
-
-def _row(label: str, records: list[RouteRecord]) -> tuple[str, ...]:
-    scores = global_record(records).scores
-    def count(*keys: str) -> str:
-        return str(sum(len(r.infractions[k]) for r in records for k in keys))
-    return (label, str(len(records)), f"{scores.score_composed:.1f}", f"{scores.score_route:.1f}",
-            f"{scores.score_penalty:.3f}", count("collisions_vehicle", "collisions_pedestrian", "collisions_layout"),
-            count("red_light"), count("vehicle_blocked"), count("route_timeout"), count("route_dev"))
-
-
-def write_summary(path: Path, command: str, rows: list[tuple[str, ...]]) -> None:
-    """A markdown table of the rows with the command that produced them."""
-    lines = [f"Produced by: `{command}`", "", "| " + " | ".join(SUMMARY_COLUMNS) + " |",
-             "|" + "---|" * len(SUMMARY_COLUMNS)]
-    lines += ["| " + " | ".join(row) + " |" for row in rows]
-    write_text_atomic(path, "\n".join(lines) + "\n")
+INFRA_RETRIES = 2  # a job whose worker dies is retried this many times, then recorded as crashed
+TRAFFIC_SEED_RULE = "repetition 0: the route's seed; repetition r > 0: numpy SeedSequence([seed, r]) mod 2^31"
 
 
 def net_label(net: str) -> str:
     return Path(net).name.removesuffix(".xml").removesuffix(".net").removesuffix(".xodr")
+
+
+def random_route_jobs(nets: Iterable[str], routes_per_net: int, route_length_m: float, traffic: str,
+                      seed: int) -> list[RouteJob]:
+    """`routes_per_net` seeded random routes on each net; route i of a net uses seed `seed + i`.
+    Each net must have its own label (its file name), which names its results folder."""
+    nets = list(nets)
+    if routes_per_net < 1:
+        raise ValueError(f"need at least 1 route per net, got {routes_per_net}")
+    labels: dict[str, str] = {}
+    for net in nets:
+        if nets.count(net) > 1:
+            raise ValueError(f"net {net} is given {nets.count(net)} times")
+        if (other := labels.setdefault(net_label(net), net)) != net:
+            raise ValueError(f"nets {other} and {net} have the same label '{net_label(net)}', which names their "
+                             f"results folder: give each net its own file name")
+    return [RouteJob(net=net, seed=seed + i, route_id=f"{net}-{i}", index=i, route_length_m=route_length_m,
+                     traffic=traffic) for net in nets for i in range(routes_per_net)]
+
+
+def repetition_seed(seed: int, repetition: int) -> int:
+    """The traffic seed of a repetition (TRAFFIC_SEED_RULE): repetition 0 keeps the route's own seed."""
+    if repetition == 0:
+        return seed
+    return int(np.random.SeedSequence([seed, repetition]).generate_state(1)[0]) % (MAX_SEED + 1)
+
+
+def suite_jobs(routes: list[RouteJob], group: Callable[[RouteJob], str], repetitions: int = 1) -> list[Job]:
+    """The jobs of `repetitions` runs of `routes`, with each route's index in its group's results file
+    (route i, repetition r: i * repetitions + r, as the leaderboard's route indexer)."""
+    if repetitions < 1:
+        raise ValueError(f"need at least 1 repetition, got {repetitions}")
+    if not routes:
+        raise ValueError("no routes to evaluate")
+    jobs: list[Job] = []
+    per_group: dict[str, list[str]] = {}
+    for route in routes:
+        ids = per_group.setdefault(group(route), [])
+        if route.route_id in ids:
+            raise ValueError(f"route id {route.route_id!r} appears twice in '{group(route)}'")
+        ids.append(route.route_id)
+        for repetition in range(repetitions):
+            indexed = replace(route, index=(len(ids) - 1) * repetitions + repetition,
+                              traffic_seed=repetition_seed(route.world_seed, repetition))
+            jobs.append(Job(job_id(group(route), route.route_id, repetition), group(route), repetition, indexed))
+    return jobs
+
+
+@dataclass(frozen=True)
+class SuiteOutcome:
+    ledger: Ledger
+    paths: dict[str, Path]  # each group's results file
+
+
+def evaluate(routes: list[RouteJob], suite_name: str, agent: AgentSpec, out_dir: Path, *,
+             group: Callable[[RouteJob], str] = lambda route: net_label(route.net), repetitions: int = 1,
+             workers: int = 2, resume: bool = False, console: Console | None = None, command: str = "",
+             executor: Executor | None = None) -> SuiteOutcome:
+    """Run (or with `resume` continue) every job of the suite into `out_dir`.
+
+    Raises ValueError/OSError before any route runs for bad input; KeyboardInterrupt after stopping
+    the workers and writing what finished.
+    """
+    console = console or Console()
+    executor = executor or LocalPool(workers)
+    jobs = suite_jobs(routes, group, repetitions)
+    make_agent(agent)  # a bad agent or checkpoint fails here
+    for route in routes:
+        prepare(route)  # every route must plan
+    manifest = build_manifest(suite_name, jobs, agent, repetitions, TRAFFIC_SEED_RULE, INFRA_RETRIES, command)
+    ledger = Ledger.start(out_dir, manifest, resume)
+    try:
+        return _drive(ledger, executor, console)
+    finally:
+        ledger.close()
+
+
+def _drive(ledger: Ledger, executor: Executor, console: Console) -> SuiteOutcome:
+    done_before = len(ledger.results)
+    if done_before:
+        console.print(f"resuming {ledger.run_dir}: {done_before} of {ledger.total} jobs done, "
+                      f"{ledger.total - done_before} to run")
+    paths = write_results_files(ledger)
+
+    def derive(entry: dict) -> None:
+        if entry["kind"] == "result":
+            write_results_files(ledger)
+    ledger.subscribe(derive)
+    progress = SuiteProgress(ledger, console)
+    ledger.subscribe(progress.on_entry)
+    try:
+        with progress:
+            executor.run(ledger)
+    except KeyboardInterrupt:
+        write_results_files(ledger, stopped=True)
+        console.print(f"stopped: {len(ledger.results)} of {ledger.total} jobs done, results in {ledger.run_dir}; "
+                      f"the same command with --resume continues the run")
+        raise
+    return SuiteOutcome(ledger, paths)
+
+
+# -------------------------------------------------------------------- summary
+SUMMARY_COLUMNS = ("group", "routes", "DS", "RC", "IS", "collisions", "red lights", "blocked", "timeouts",
+                   "deviations", "sim crashed")
+
+
+def summary_rows(ledger: Ledger) -> list[tuple[str, ...]]:
+    """One row per group (and an 'all' row for several): leaderboard scores and infraction counts over
+    its records; jobs recorded as crashed after their retries are counted in 'sim crashed'."""
+    by_group: dict[str, list[RouteRecord]] = {}
+    crashed: dict[str, int] = {}
+    for job in ledger.jobs.values():
+        by_group.setdefault(job.group, [])
+        crashed.setdefault(job.group, 0)
+        if (result := ledger.results.get(job.id)) is not None:
+            by_group[job.group].append(result.record)
+            crashed[job.group] += result.crashed
+    rows = [_row(group, records, crashed[group]) for group, records in by_group.items() if records]
+    if len(by_group) > 1:
+        rows.append(_row("all", [r for records in by_group.values() for r in records], sum(crashed.values())))
+    return rows
+
+
+def crashed_lines(ledger: Ledger) -> list[str]:
+    """The jobs recorded as crashed: no worker survived them within the retry budget."""
+    return [f"{result.job.id}: {result.record.status} after {ledger.infra_failures(result.job.id)} attempts"
+            for result in ledger.results.values() if result.crashed]
+
+
+def _row(label: str, records: list[RouteRecord], crashed: int) -> tuple[str, ...]:
+    scores = global_record(records).scores
+
+    def count(*keys: str) -> str:
+        return str(sum(len(r.infractions[k]) for r in records for k in keys))
+    return (label, str(len(records)), f"{scores.score_composed:.1f}", f"{scores.score_route:.1f}",
+            f"{scores.score_penalty:.3f}", count("collisions_vehicle", "collisions_pedestrian", "collisions_layout"),
+            count("red_light"), count("vehicle_blocked"), count("route_timeout"), count("route_dev"), str(crashed))
+
+
+def write_summary(path: Path, command: str, rows: list[tuple[str, ...]], crashed: list[str] = ()) -> None:
+    """A markdown table of the rows with the command that produced them, and the crashed jobs."""
+    lines = [f"Produced by: `{command}`", "", "| " + " | ".join(SUMMARY_COLUMNS) + " |",
+             "|" + "---|" * len(SUMMARY_COLUMNS)]
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    if crashed:
+        lines += ["", "Simulation crashed (infrastructure failures past the retry budget, scored 0):", ""]
+        lines += [f"- {line}" for line in crashed]
+    write_text_atomic(path, "\n".join(lines) + "\n")

@@ -1,0 +1,159 @@
+"""Executors drive a run ledger's pending jobs; `LocalPool` runs each job in its own process here.
+
+An executor only talks to the ledger (`claim`, `finish`, `fail`), so the local pool and a pool of
+remote workers are interchangeable. A route that raises is an agent failure and becomes its
+record (`drive`); a worker process that dies (segfault, out of memory, ``kill -9``) is an
+infrastructure failure, which the ledger retries within its budget.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import multiprocessing
+import os
+import signal
+import socket
+import sys
+import threading
+from collections import deque
+from dataclasses import dataclass
+from multiprocessing.connection import Connection, wait
+from typing import Protocol
+
+import libsumo
+
+from metdrive_sumo.agents.registry import AgentSpec, make_agent
+from metdrive_sumo.evaluation.ledger import Job, Ledger, failed_record
+from metdrive_sumo.evaluation.results import record_from_json, record_to_json
+from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+from metdrive_sumo.evaluation.scoring import RouteRecord
+
+STOP_GRACE_S = 3.0  # a terminated worker gets this long before it is killed
+
+
+class Executor(Protocol):
+    """Runs a ledger's pending jobs until each has a result."""
+
+    def run(self, ledger: Ledger) -> None:
+        """Return once every job has a result; a KeyboardInterrupt stops the workers and propagates."""
+
+
+def drive(route: RouteJob, agent: AgentSpec) -> RouteRecord:
+    """One route by a fresh agent; an exception becomes a failed record with the leaderboard's status."""
+    try:
+        driver = make_agent(agent)
+    except Exception as error:  # noqa: BLE001  any failure is the route's record
+        return failed_record(route, _status("Agent couldn't be set up", error))
+    try:
+        context = prepare(route)
+    except Exception as error:  # noqa: BLE001
+        return failed_record(route, _status("Simulation crashed", error))
+    try:
+        return run_route(route, driver, context=context)
+    except libsumo.TraCIException as error:
+        return failed_record(route, _status("Simulation crashed", error), context.route.length_m)
+    except Exception as error:  # noqa: BLE001
+        return failed_record(route, _status("Agent crashed", error), context.route.length_m)
+
+
+def _status(kind: str, error: Exception) -> str:
+    return f"Failed - {kind} ({type(error).__name__}: {error})"
+
+
+def _worker(conn: Connection, parent_pid: int, route: RouteJob, agent: AgentSpec) -> None:
+    """A worker process: die with the parent, drive the route, send its record as JSON."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL))  # PR_SET_PDEATHSIG
+    if os.getppid() != parent_pid:  # the parent died before the line above
+        os._exit(1)
+    conn.send(record_to_json(drive(route, agent)))
+    conn.close()
+
+
+@dataclass
+class _Running:
+    job: Job
+    attempt: str
+    process: multiprocessing.process.BaseProcess
+    conn: Connection
+
+
+@dataclass
+class LocalPool:
+    """Up to `workers` processes at a time, one per job (spawned: libsumo allows one simulation per
+    process). Workers ignore SIGINT and die with this process; the parent alone decides when to stop."""
+
+    workers: int = 2
+
+    def __post_init__(self) -> None:
+        if self.workers < 1:
+            raise ValueError(f"workers must be >= 1, got {self.workers}")
+
+    def run(self, ledger: Ledger) -> None:
+        context = multiprocessing.get_context("spawn")
+        queue, running = deque(ledger.pending()), {}
+        try:
+            while queue or running:
+                while queue and len(running) < self.workers:
+                    job = queue.popleft()
+                    task = self._start(context, ledger, job)
+                    running[task.process.sentinel] = task
+                ready = wait([*running, *(task.conn for task in running.values())])
+                for task in [t for t in running.values() if t.process.sentinel in ready or t.conn in ready]:
+                    if self._collect(ledger, task):
+                        del running[task.process.sentinel]
+                        if task.job.id not in ledger.results:
+                            queue.appendleft(task.job)  # an infrastructure failure within the budget: retry
+        finally:
+            for task in running.values():
+                task.process.terminate()
+            for task in running.values():
+                _reap(task)
+
+    @staticmethod
+    def _start(context: multiprocessing.context.SpawnContext, ledger: Ledger, job: Job) -> _Running:
+        receiver, sender = context.Pipe(duplex=False)
+        process = context.Process(target=_worker, args=(sender, os.getpid(), job.route, ledger.agent),
+                                  name=f"route {job.id}", daemon=True)
+        if threading.current_thread() is threading.main_thread():
+            handler = signal.signal(signal.SIGINT, signal.SIG_IGN)  # the child starts with SIGINT ignored
+            try:
+                process.start()
+            finally:
+                signal.signal(signal.SIGINT, handler)
+        else:
+            process.start()
+        sender.close()
+        attempt = ledger.claim(job.id, worker=f"{socket.gethostname()}:{process.pid}")
+        return _Running(job, attempt, process, receiver)
+
+    @staticmethod
+    def _collect(ledger: Ledger, task: _Running) -> bool:
+        """Take a finished worker's record, or record its death; False while it is still running."""
+        if task.conn.poll():
+            try:
+                record = record_from_json(task.conn.recv(), f"worker of {task.job.id}")
+            except (EOFError, OSError):
+                record = None
+            if record is not None:
+                ledger.finish(task.job.id, task.attempt, record)
+                _reap(task)
+                return True
+        elif task.process.is_alive():
+            return False
+        _reap(task)
+        code = task.process.exitcode
+        reason = f"worker killed by {signal.Signals(-code).name}" if code < 0 else \
+            f"worker exited with code {code} and no result"
+        ledger.fail(task.job.id, task.attempt, reason)
+        return True
+
+
+def _reap(task: _Running) -> None:
+    """Wait for a worker that is done or told to stop; kill it if it takes longer than the grace time."""
+    task.process.join(STOP_GRACE_S)
+    if task.process.is_alive():
+        task.process.kill()
+        task.process.join()
+    task.conn.close()
