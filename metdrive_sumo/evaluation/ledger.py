@@ -9,7 +9,7 @@ A job is one route in one repetition, with a stable id ``GROUP/ROUTE_ID/repN``. 
      "suite": {"name": str, "sha256": str (of the canonical JSON of "jobs"), "routes": int,
                "repetitions": int, "traffic_seeds": str (the rule)},
      "agent": {AgentSpec fields; "checkpoint" and "ensemble" as given, informational},
-     "checkpoints_sha256": {file name: SHA-256} (empty for the expert),
+     "checkpoints_sha256": [SHA-256 of the agent's checkpoint, then of each ensemble one] (expert: []),
      "nets_sha256": {net as given: SHA-256 of the net file},
      "code": {"source_sha256": str (of the package's .py files), "git_revision": str | null},
      "options": {"infra_retries": int},
@@ -60,6 +60,7 @@ from metdrive_sumo.world.towns import resolve_net
 
 MANIFEST_FORMAT = "metdrive-sumo run manifest 1"
 INFORMATIONAL_KEYS = ("created_utc", "command", "code.git_revision", "agent.checkpoint", "agent.ensemble")
+MANIFEST_ORDER = ("format", "suite", "agent", "checkpoints_sha256", "nets_sha256", "code", "options", "jobs")
 CRASHED_STATUS = "Failed - Simulation crashed"
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
@@ -130,18 +131,18 @@ def _canonical(data: object) -> str:
 
 def build_manifest(suite_name: str, jobs: list[Job], agent: AgentSpec, repetitions: int, traffic_seeds: str,
                    infra_retries: int, command: str = "") -> dict[str, object]:
-    """The manifest of a run of `jobs` by `agent` (hashes the checkpoints, nets and code)."""
+    """The manifest of a run of `jobs` by `agent` (hashes the checkpoints, nets and code), as plain JSON data."""
     checkpoints = [] if agent.name == "expert" else [agent.checkpoint or default_checkpoint(agent.name),
                                                       *agent.ensemble]
     nets = sorted({job.route.net for job in jobs})
-    jobs_json = [job.to_json() for job in jobs]
-    return {
+    jobs_json = json.loads(_canonical([job.to_json() for job in jobs]))
+    manifest = {
         "format": MANIFEST_FORMAT,
         "suite": {"name": suite_name, "sha256": hashlib.sha256(_canonical(jobs_json).encode()).hexdigest(),
                   "routes": len({(job.group, job.route.route_id) for job in jobs}), "repetitions": repetitions,
                   "traffic_seeds": traffic_seeds},
-        "agent": json.loads(json.dumps(dataclasses.asdict(agent), default=str)),
-        "checkpoints_sha256": {Path(path).name: file_sha256(Path(path)) for path in checkpoints},
+        "agent": dataclasses.asdict(agent),
+        "checkpoints_sha256": [file_sha256(Path(path)) for path in checkpoints],
         "nets_sha256": {net: file_sha256(resolve_net(net)) for net in nets},
         "code": {"source_sha256": source_sha256(), "git_revision": git_revision()},
         "options": {"infra_retries": infra_retries},
@@ -149,22 +150,27 @@ def build_manifest(suite_name: str, jobs: list[Job], agent: AgentSpec, repetitio
         "created_utc": _now(),
         "command": command,
     }
+    return json.loads(json.dumps(manifest, default=str))  # paths as text, tuples as lists: as read back
 
 
-def manifest_difference(old: dict, new: dict, prefix: str = "") -> str | None:
-    """The first result-changing key where two manifests differ, as 'key: old then, new now', or None."""
-    for key in sorted(set(old) | set(new)):
-        where = f"{prefix}{key}"
-        if where in INFORMATIONAL_KEYS:
-            continue
-        a, b = old.get(key), new.get(key)
-        if isinstance(a, dict) and isinstance(b, dict):
-            if (found := manifest_difference(a, b, f"{where}.")) is not None:
+def manifest_difference(old: object, new: object, where: str = "") -> str | None:
+    """The first result-changing place where two manifests differ, as 'key: old then, new now', or None."""
+    if where in INFORMATIONAL_KEYS:
+        return None
+    if isinstance(old, dict) and isinstance(new, dict):
+        order = {key: i for i, key in enumerate(MANIFEST_ORDER)}
+        for key in sorted(set(old) | set(new), key=lambda k: (order.get(k, len(order)), k)):
+            found = manifest_difference(old.get(key), new.get(key), f"{where}.{key}" if where else key)
+            if found is not None:
                 return found
-        elif a != b:
-            shown = [text if len(text := json.dumps(v)) <= 60 else text[:57] + "..." for v in (a, b)]
-            return f"{where}: {shown[0]} then, {shown[1]} now"
-    return None
+        return None
+    if isinstance(old, list) and isinstance(new, list) and len(old) == len(new):
+        return next((found for i, (a, b) in enumerate(zip(old, new))
+                     if (found := manifest_difference(a, b, f"{where}[{i}]")) is not None), None)
+    if old == new:
+        return None
+    shown = [text if len(text := json.dumps(value)) <= 60 else text[:57] + "..." for value in (old, new)]
+    return f"{where}: {shown[0]} then, {shown[1]} now"
 
 
 def _now() -> str:
