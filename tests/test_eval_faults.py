@@ -23,11 +23,14 @@ from metdrive_sumo.evaluation.suite import TRAFFIC_SEED_RULE, suite_jobs
 SUITE = "traffic = 'light'\n" + "".join(f"[[route]]\nnet = 'town02'\nseed = {seed}\nlength_m = 150.0\n"
                                         for seed in (1, 2, 3))
 JOBS = 3
+# `metdrive-sumo eval`, run from -c: a worker process then imports only what it needs, not the CLI's
+# main module again (its imports cost a few seconds per worker)
+EVAL = [sys.executable, "-c", "import sys; from metdrive_sumo.cli import main; sys.exit(main())", "eval"]
 
 
 def start_eval(folder: Path, *extra: str) -> subprocess.Popen[str]:
     (folder / "suite.toml").write_text(SUITE)
-    return subprocess.Popen([sys.executable, "-m", "metdrive_sumo.cli", "eval", "--scenario", "suite.toml",
+    return subprocess.Popen([*EVAL, "--scenario", "suite.toml",
                              "--agent", "expert", "--workers", "2", "--out", "run", *extra], cwd=folder,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
 

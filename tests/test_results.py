@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from metdrive_sumo.evaluation.results import (
-    Results, ResultsError, append_record, read_results, results_from_json, results_to_json, stop_results,
-    write_json_atomic, write_results,
+    Results, ResultsError, read_results, results_from_json, results_to_json, write_json_atomic, write_results,
+    write_text_atomic,
 )
 from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, route_scores
 
@@ -88,45 +88,41 @@ def test_write_read_round_trip_and_file_format(tmp_path: Path) -> None:
     assert json.loads(text) == results_to_json(results)
 
 
-def test_append_record_places_replaces_and_finishes(tmp_path: Path) -> None:
+def test_entry_status_follows_the_records(tmp_path: Path) -> None:
     path = tmp_path / "simulation_results.json"
-    append_record(path, make_record(1, rc=50.0), total_routes=2, sensors=("camera",))
-    append_record(path, make_record(1, "Failed - Agent timed out", rc=60.0, route_timeout=1), total_routes=2)
-    data = json.loads(path.read_text())
-    assert data["_checkpoint"]["progress"] == [1, 2] and data["entry_status"] == "Started"
-    assert [r["scores"]["score_route"] for r in data["_checkpoint"]["records"]] == [60.0]
-    final = append_record(path, make_record(0), total_routes=2)
-    assert [r.index for r in final.records] == [0, 1] and final.sensors == ("camera",)
-    data = json.loads(path.read_text())
-    assert (data["entry_status"], data["eligible"]) == ("Finished with agent errors", True)
-    assert data["_checkpoint"]["progress"] == [2, 2]
-    with pytest.raises(ResultsError, match="run of 2 routes, not 3"):
-        append_record(path, make_record(2), total_routes=3)
-    with pytest.raises(ResultsError, match="not below total_routes"):
-        append_record(path, make_record(2), total_routes=2)
+    for results, status, eligible in [
+        (Results(total_routes=2, records=(make_record(1),)), "Started", False),
+        (Results(total_routes=2, records=(make_record(1),), stopped=True), "Finished with missing data", False),
+        (Results(total_routes=2, records=(make_record(0), make_record(1, "Failed - Agent timed out"))),
+         "Finished with agent errors", True),
+        (Results(total_routes=1, records=(make_record(0),)), "Finished", True),
+    ]:
+        write_results(path, results)
+        data = json.loads(path.read_text())
+        assert (data["entry_status"], data["eligible"]) == (status, eligible)
+        assert read_results(path) == results
+    with pytest.raises(ValueError, match="indices must be unique and < total_routes=2"):
+        Results(total_routes=2, records=(make_record(2),))
 
 
-def test_stopping_early_is_finished_with_missing_data(tmp_path: Path) -> None:
-    path = tmp_path / "simulation_results.json"
-    append_record(path, make_record(0), total_routes=3)
-    stopped = stop_results(path)
-    data = json.loads(path.read_text())
-    assert (data["entry_status"], data["eligible"]) == ("Finished with missing data", False)
-    assert read_results(path) == stopped and stopped.stopped
-
-
-def test_atomic_write_leaves_no_partial_file_on_an_exception(tmp_path: Path) -> None:
+def test_atomic_write_keeps_the_old_file_when_writing_fails_midway(tmp_path: Path) -> None:
     path = tmp_path / "simulation_results.json"
     write_results(path, two_of_three())
     before = path.read_bytes()
-    with pytest.raises(TypeError):  # fails while streaming, after much has been written
-        write_json_atomic(path, {"a": list(range(100_000)), "z": object()})
+    # text that cannot be encoded fails while being written, after the target would have been opened
+    # (a writer that opens the target itself has truncated it by then)
+    unwritable = "{" + " " * 100_000 + "\udc80}"
+    with pytest.raises(UnicodeEncodeError):
+        write_text_atomic(path, unwritable)
     assert path.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == [path.name]
     fresh = tmp_path / "fresh.json"
-    with pytest.raises(TypeError):
-        write_json_atomic(fresh, {"a": list(range(100_000)), "z": object()})
+    with pytest.raises(UnicodeEncodeError):
+        write_text_atomic(fresh, unwritable)
     assert not fresh.exists() and [p.name for p in tmp_path.iterdir()] == [path.name]
+    with pytest.raises(TypeError):  # and JSON that cannot be made leaves everything as it was
+        write_json_atomic(path, {"a": list(range(10)), "z": object()})
+    assert path.read_bytes() == before
 
 
 def test_reader_accepts_a_leaderboard_written_file() -> None:

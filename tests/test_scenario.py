@@ -28,6 +28,10 @@ def test_the_shipped_scenario_loads() -> None:
     ("[[route]]\nnet = 'town02'\nseed = 'one'", "route[0].seed: wrong type"),
     ("[[route]]\nnet = 'town02'\ntraffic = 'rush'", "unknown density 'rush'"),
     ("name = 'empty'", "no [[route]] entries"),
+    ("[[route]]\nnet = 'town02'\nid = 'a'\n[[route]]\nnet = 'town02'\nid = 'a'",
+     "route[1].id: 'a' is already the id of route[0]"),
+    ("[[route]]\nnet = 'town02'\n[[route]]\nnet = 'town02'\nid = '0'", "route[1].id: '0' is already the id"),
+    ("[[route]]\nnet = 'town02'\nseed = 2147483648", "route[0]: route 0: seed 2147483648 is outside"),
 ])
 def test_bad_scenarios_name_the_problem(tmp_path: Path, text: str, message: str) -> None:
     path = tmp_path / "suite.toml"

@@ -17,7 +17,7 @@ A job is one route in one repetition, with a stable id ``GROUP/ROUTE_ID/repN``. 
      "created_utc": str, "command": str}
 
 ``created_utc``, ``command``, ``code.git_revision`` and the agent's checkpoint paths are informational;
-everything else must match for ``--resume``.
+everything else must match for ``--resume`` (`manifest_difference` names the first place that does not).
 
 ``RUN_DIR/ledger.jsonl`` — one JSON object a line, fsynced after each; a torn last line (a crash while
 writing) is dropped on read. Kinds:
@@ -59,7 +59,8 @@ from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, route
 from metdrive_sumo.world.towns import resolve_net
 
 MANIFEST_FORMAT = "metdrive-sumo run manifest 1"
-INFORMATIONAL_KEYS = ("created_utc", "command", "code.git_revision", "agent.checkpoint", "agent.ensemble")
+NOT_COMPARED = ("created_utc", "command", "code.git_revision", "agent.checkpoint", "agent.ensemble",  # informational
+                "suite.sha256")  # derived from "jobs", which are compared one by one
 MANIFEST_ORDER = ("format", "suite", "agent", "checkpoints_sha256", "nets_sha256", "code", "options", "jobs")
 CRASHED_STATUS = "Failed - Simulation crashed"
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
@@ -155,7 +156,7 @@ def build_manifest(suite_name: str, jobs: list[Job], agent: AgentSpec, repetitio
 
 def manifest_difference(old: object, new: object, where: str = "") -> str | None:
     """The first result-changing place where two manifests differ, as 'key: old then, new now', or None."""
-    if where in INFORMATIONAL_KEYS:
+    if where in NOT_COMPARED:
         return None
     if isinstance(old, dict) and isinstance(new, dict):
         order = {key: i for i, key in enumerate(MANIFEST_ORDER)}
