@@ -20,7 +20,6 @@ from metdrive_sumo.cli_options import (CliParser, HelpFormatter, UsageError, add
                                        add_recipe_options, add_route_set_options, add_traffic_options, agent_spec,
                                        positive_float, positive_int, train_recipe)
 from metdrive_sumo.errors import UserError
-from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS
 from metdrive_sumo.training.recipe import TrainRecipe
@@ -150,6 +149,7 @@ def _run(args: argparse.Namespace) -> None:
     from metdrive_sumo.evaluation.progress import ProgressBar
     from metdrive_sumo.evaluation.results import Results, check_writable_dir, write_results
     from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+    from metdrive_sumo.evaluation.suite_progress import record_line
 
     job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
                    traffic=args.traffic)
@@ -165,7 +165,7 @@ def _run(args: argparse.Namespace) -> None:
         with recorder or nullcontext():
             record = run_route(job, agent, callbacks + ([recorder] if recorder else []), context)
         write_results(out_path, Results(total_routes=1, records=(record,)))
-        _print_record(record)
+        console.print(record_line(record.route_id, record))
         console.print(f"results: {out_path}")
         if args.record:
             console.print(f"recording: {args.record}")
@@ -190,14 +190,6 @@ def _recorder(args: argparse.Namespace, agent: object) -> Recorder | None:
         check_video_path(args.video)
     path = args.record or args.video.with_name(f".{args.video.name}.mcap")
     return Recorder(path, agent, RigConfig.preset(args.preset))
-
-
-def _print_record(record: RouteRecord) -> None:
-    s = record.scores
-    infractions = ", ".join(f"{key} {len(texts)}" for key, texts in record.infractions.items() if texts) or "none"
-    console.print(f"[bold]{record.route_id}: {record.status}[/]  DS {s.score_composed:.2f}  RC {s.score_route:.2f}  "
-                  f"IS {s.score_penalty:.3f}  infractions: {infractions}  "
-                  f"({record.duration_game_s:.0f} s simulated in {record.duration_system_s:.1f} s)")
 
 
 def _eval(args: argparse.Namespace) -> None:

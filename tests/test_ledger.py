@@ -68,6 +68,10 @@ def test_past_the_retry_budget_a_job_is_recorded_as_crashed_and_listed_apart(tmp
         ledger.fail(crashing.id, ledger.claim(crashing.id, "host:1"), "worker killed by SIGSEGV")
     result = ledger.results[crashing.id]
     assert result.crashed and result.record.status == CRASHED_STATUS and result.record.scores.score_composed == 0
+    log = [json.loads(line) for line in (tmp_path / "ledger.jsonl").read_text().splitlines()]
+    assert [e["kind"] for e in log] == ["claim", "infra_failure"] * 2 + ["claim", "result"]
+    assert log[-1]["crashed"] and log[-1]["reason"] == "worker killed by SIGSEGV"  # one entry: nothing half-done
+    assert not ledger.fail(crashing.id, result.attempt, "again")
     ledger.finish(fine.id, ledger.claim(fine.id, "host:2"), record_for(ledger, fine.id))
     (row,) = summary_rows(ledger)
     assert row[:3] == ("town02", "2", "50.0") and row[-1] == "1"

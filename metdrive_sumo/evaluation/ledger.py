@@ -23,12 +23,13 @@ everything else must match for ``--resume`` (`manifest_difference` names the fir
 writing) is dropped on read. Kinds:
 
 - ``{"kind": "claim", "job", "attempt", "worker", "time_utc"}``: an attempt at a job was handed out.
-- ``{"kind": "infra_failure", "job", "attempt", "reason", "time_utc"}``: the attempt's worker died; it
-  counts against the job's budget of ``infra_retries`` retries.
+- ``{"kind": "infra_failure", "job", "attempt", "reason", "time_utc"}``: the attempt's worker died; the
+  job is retried, at most ``options.infra_retries`` times.
 - ``{"kind": "result", "job", "attempt", "record", "crashed", "time_utc"}``: the job's leaderboard
   record (``results.record_to_json``). The first result of a job wins; a later one, or one of an
-  unknown or failed (stale) attempt, is rejected. ``crashed`` is true when the budget ran out: the record is then
-  ``Failed - Simulation crashed`` with no route driven.
+  unknown or failed (stale) attempt, is rejected. ``crashed`` is true (and ``reason`` is given) when the
+  worker of the last attempt the budget allows died: the record is then ``Failed - Simulation crashed``
+  with no route driven.
 
 ``RUN_DIR/GROUP/simulation_results.json`` — the leaderboard file of each group (a net's label or the
 scenario's name), derived from the ledger by `write_results_files`, atomically, after every result.
@@ -311,16 +312,15 @@ class Ledger:
                                  "record": record_to_json(record), "crashed": False})
 
     def fail(self, job_id: str, attempt: str, reason: str) -> bool:
-        """Record that an attempt's worker died; past the retry budget the job is recorded as crashed.
-        False for an attempt that is not open (already failed, finished or unknown)."""
+        """Record that an attempt's worker died; the last failure the budget allows records the job as
+        crashed (in the same entry). False for an attempt that is not open (failed, finished or unknown)."""
         with self._lock:
-            if not self._append({"kind": "infra_failure", "job": job_id, "attempt": attempt, "reason": reason}):
-                return False
-            if self._failures[job_id] > self.infra_retries:
-                record = failed_record(self.jobs[job_id].route, CRASHED_STATUS)
-                self._append({"kind": "result", "job": job_id, "attempt": attempt, "record": record_to_json(record),
-                              "crashed": True})
-            return True
+            if self.infra_failures(job_id) < self.infra_retries:
+                return self._append({"kind": "infra_failure", "job": job_id, "attempt": attempt, "reason": reason})
+            record = failed_record(self.jobs[job_id].route, CRASHED_STATUS) if job_id in self.jobs else None
+            return record is not None and self._append({
+                "kind": "result", "job": job_id, "attempt": attempt, "record": record_to_json(record),
+                "crashed": True, "reason": reason})
 
     def _append(self, entry: dict) -> bool:
         entry = {**entry, "time_utc": _now()}
@@ -342,10 +342,11 @@ class Ledger:
             return False
         if kind == "claim":
             return attempt not in self._attempts
-        state = self._attempts.get(attempt)
-        if kind == "result" and entry.get("crashed"):
-            return state == (job_id, "failed") and self._failures.get(job_id, 0) > self.infra_retries
-        return kind in ("result", "infra_failure") and state == (job_id, "open")
+        if self._attempts.get(attempt) != (job_id, "open"):
+            return False
+        if kind == "infra_failure" or (kind == "result" and entry.get("crashed")):
+            return (self.infra_failures(job_id) < self.infra_retries) == (kind == "infra_failure")
+        return kind == "result"
 
     def _apply(self, entry: dict) -> bool:
         """Update the state with an entry; False if it is not acceptable."""
@@ -360,6 +361,7 @@ class Ledger:
             self._attempts[attempt] = (job_id, "failed")
         else:
             self._attempts[attempt] = (job_id, "done")
+            self._failures[job_id] = self._failures.get(job_id, 0) + bool(entry["crashed"])
             record = record_from_json(entry["record"], f"ledger: job {job_id}")
             self.results[job_id] = Result(self.jobs[job_id], attempt, record, bool(entry["crashed"]))
         return True

@@ -124,8 +124,11 @@ def _drive(ledger: Ledger, executor: Executor, console: Console) -> SuiteOutcome
         with progress:
             executor.run(ledger)
     except KeyboardInterrupt:
-        write_results_files(ledger, stopped=True)
-        console.print(f"stopped: {len(ledger.results)} of {ledger.total} jobs done, results in {ledger.run_dir}; "
+        ledger.close()
+        on_disk = Ledger.open(ledger.run_dir)  # the truth, should the interrupt have come amid an entry
+        on_disk.close()
+        write_results_files(on_disk, stopped=True)
+        console.print(f"stopped: {len(on_disk.results)} of {on_disk.total} jobs done, results in {ledger.run_dir}; "
                       f"the same command with --resume continues the run")
         raise
     return SuiteOutcome(ledger, paths)

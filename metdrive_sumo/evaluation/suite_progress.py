@@ -42,13 +42,12 @@ class SuiteProgress:
 
     def on_entry(self, entry: dict) -> None:
         console = self._progress.console
-        if entry["kind"] == "infra_failure":
-            retries = self._ledger.infra_retries
-            used = self._ledger.infra_failures(entry["job"])
-            then = "retrying" if used <= retries else "giving up: recorded as crashed"
-            console.print(f"[red]{entry['attempt']}: {entry['reason']} (infrastructure failure {used} of "
-                          f"{retries + 1}); {then}")
-        elif entry["kind"] == "result":
+        if entry["kind"] == "infra_failure" or entry.get("crashed"):
+            used, budget = self._ledger.infra_failures(entry["job"]), self._ledger.infra_retries + 1
+            then = "no retries left: recorded as crashed" if entry.get("crashed") else "retrying"
+            console.print(f"[red]{entry['attempt']}: {entry['reason']} (infrastructure failure {used} of {budget}); "
+                          f"{then}")
+        if entry["kind"] == "result":
             console.print(record_line(entry["job"], self._ledger.results[entry["job"]].record))
             done = len(self._ledger.results)
             finished_here = done - self._done_before
