@@ -106,15 +106,10 @@ def test_stopped_by_ctrl_c_and_by_sigkill_then_resumed_equals_an_uninterrupted_r
     assert stopped["entry_status"] == "Finished with missing data"
 
     process = start_eval(tmp_path, "--resume")
-    wait_until(lambda: len(finished(tmp_path)) > len(done_at_stop) and in_flight(tmp_path), process)
-    workers = in_flight(tmp_path).values()
+    wait_until(lambda: len(finished(tmp_path)) > len(done_at_stop), process)
     process.kill()  # SIGKILL of the parent alone
     process.wait()
     done_at_kill = finished(tmp_path)
-    deadline = time.monotonic() + 10
-    while not all(map(is_gone, workers)) and time.monotonic() < deadline:
-        time.sleep(0.1)
-    assert all(map(is_gone, workers)), "workers outlived their parent"
 
     code, output = finish(start_eval(tmp_path, "--resume"))
     assert code == 0, output
@@ -143,6 +138,31 @@ def test_a_worker_killed_mid_route_is_retried_and_every_job_has_one_record(
     assert sorted(e["job"] for e in log if e["kind"] == "result") == sorted({e["job"] for e in log})
     assert len([e for e in log if e["kind"] == "result"]) == JOBS
     assert records(tmp_path) == uninterrupted  # the retried route too
+
+
+def test_workers_die_with_a_killed_parent(tmp_path: Path) -> None:
+    script = """from pathlib import Path
+from metdrive_sumo.agents.registry import AgentSpec
+from metdrive_sumo.evaluation.ledger import Ledger, build_manifest
+from metdrive_sumo.evaluation.pool import LocalPool
+from metdrive_sumo.evaluation.runner import RouteJob
+from metdrive_sumo.evaluation.suite import TRAFFIC_SEED_RULE, suite_jobs
+jobs = suite_jobs([RouteJob(net="town02", seed=1, route_length_m=1000.0)], lambda route: "long")
+LocalPool(1).run(Ledger.start(Path("run"), build_manifest("long", jobs, AgentSpec("expert"), 1, TRAFFIC_SEED_RULE, 2)))
+"""
+    process = subprocess.Popen([sys.executable, "-c", script], cwd=tmp_path)
+    wait_until(lambda: in_flight(tmp_path), process)
+    (pid,) = in_flight(tmp_path).values()
+    process.kill()  # a route of 1 km in dense traffic has most of a minute to go
+    process.wait()
+    deadline = time.monotonic() + 3
+    while not is_gone(pid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    try:
+        assert is_gone(pid), "the worker outlived its parent"
+    finally:
+        if not is_gone(pid):
+            os.kill(pid, signal.SIGKILL)
 
 
 def test_a_route_that_raises_is_its_own_record_and_the_others_still_run(tmp_path: Path) -> None:

@@ -94,6 +94,12 @@ def job_id(group: str, route_id: str, repetition: int) -> str:
     return f"{group}/{route_id}/rep{repetition}"
 
 
+def agent_from_json(data: dict) -> AgentSpec:
+    """The AgentSpec of a manifest's "agent"."""
+    return AgentSpec(**{**data, "checkpoint": None if data["checkpoint"] is None else Path(data["checkpoint"]),
+                        "ensemble": tuple(map(Path, data["ensemble"]))})
+
+
 def failed_record(route: RouteJob, status: str, route_length_m: float = 0.0) -> RouteRecord:
     """The record of a route that could not be driven: nothing completed, no infractions."""
     return RouteRecord(index=route.index, route_id=route.route_id, status=status, scores=route_scores(0.0, {}),
@@ -200,8 +206,7 @@ class Ledger:
         self.run_dir = Path(run_dir)
         self.manifest = manifest
         self.jobs = {job.id: job for job in map(Job.from_json, manifest["jobs"])}
-        self.agent = AgentSpec(**{**manifest["agent"], "checkpoint": _path(manifest["agent"]["checkpoint"]),
-                                  "ensemble": tuple(map(Path, manifest["agent"]["ensemble"]))})
+        self.agent = agent_from_json(manifest["agent"])
         self.infra_retries = int(manifest["options"]["infra_retries"])
         self.results: dict[str, Result] = {}
         self._attempts: dict[str, tuple[str, str]] = {}  # attempt -> (job id, "open" | "failed" | "done")
@@ -365,10 +370,6 @@ class Ledger:
             record = record_from_json(entry["record"], f"ledger: job {job_id}")
             self.results[job_id] = Result(self.jobs[job_id], attempt, record, bool(entry["crashed"]))
         return True
-
-
-def _path(text: str | None) -> Path | None:
-    return None if text is None else Path(text)
 
 
 def _fsync_dir(path: Path) -> None:

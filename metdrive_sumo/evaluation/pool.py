@@ -8,12 +8,10 @@ infrastructure failure, which the ledger retries within its budget.
 
 from __future__ import annotations
 
-import ctypes
 import multiprocessing
 import os
 import signal
 import socket
-import sys
 import threading
 from collections import deque
 from dataclasses import dataclass
@@ -24,9 +22,10 @@ import libsumo
 
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.evaluation.ledger import Job, Ledger, failed_record
-from metdrive_sumo.evaluation.results import record_from_json, record_to_json
+from metdrive_sumo.evaluation.results import record_from_json
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 from metdrive_sumo.evaluation.scoring import RouteRecord
+from metdrive_sumo.evaluation.worker import work
 
 STOP_GRACE_S = 3.0  # a terminated worker gets this long before it is killed
 
@@ -60,17 +59,6 @@ def _status(kind: str, error: Exception) -> str:
     return f"Failed - {kind} ({type(error).__name__}: {error})"
 
 
-def _worker(conn: Connection, parent_pid: int, route: RouteJob, agent: AgentSpec) -> None:
-    """A worker process: die with the parent, drive the route, send its record as JSON."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    if sys.platform.startswith("linux"):
-        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL))  # PR_SET_PDEATHSIG
-    if os.getppid() != parent_pid:  # the parent died before the line above
-        os._exit(1)
-    conn.send(record_to_json(drive(route, agent)))
-    conn.close()
-
-
 @dataclass
 class _Running:
     job: Job
@@ -82,7 +70,8 @@ class _Running:
 @dataclass
 class LocalPool:
     """Up to `workers` processes at a time, one per job (spawned: libsumo allows one simulation per
-    process). Workers ignore SIGINT and die with this process; the parent alone decides when to stop."""
+    process; their body is `worker.work`). Workers ignore SIGINT and die with this process (on Linux);
+    the parent alone decides when to stop. Start it from the thread that lives as long as the run."""
 
     workers: int = 2
 
@@ -114,7 +103,7 @@ class LocalPool:
     @staticmethod
     def _start(context: multiprocessing.context.SpawnContext, ledger: Ledger, job: Job) -> _Running:
         receiver, sender = context.Pipe(duplex=False)
-        process = context.Process(target=_worker, args=(sender, os.getpid(), job.route, ledger.agent),
+        process = context.Process(target=work, args=(sender, os.getpid(), job.to_json(), ledger.manifest["agent"]),
                                   name=f"route {job.id}", daemon=True)
         if threading.current_thread() is threading.main_thread():
             handler = signal.signal(signal.SIGINT, signal.SIG_IGN)  # the child starts with SIGINT ignored

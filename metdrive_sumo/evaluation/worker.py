@@ -1,0 +1,35 @@
+"""The body of a local worker process: bound to its parent's life from its first instant, it drives one job.
+
+Nothing heavy is imported at the top of this module, so the parent-death signal is armed before
+libsumo, numpy or torch load (seconds on a busy machine) and a worker never outlives a killed parent.
+The job and the agent arrive as plain JSON data for the same reason.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import signal
+import sys
+from multiprocessing.connection import Connection
+
+
+def die_with_parent(parent_pid: int) -> None:
+    """Have the kernel SIGKILL this process when its parent dies (Linux); exit if it already has."""
+    if sys.platform.startswith("linux"):
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL))  # PR_SET_PDEATHSIG
+    if os.getppid() != parent_pid:
+        os._exit(1)
+
+
+def work(conn: Connection, parent_pid: int, job: dict, agent: dict) -> None:
+    """Drive the job (`ledger.Job.to_json`) with a fresh agent (a manifest's "agent") and send its record
+    as JSON; Ctrl-C is the parent's to handle."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    die_with_parent(parent_pid)
+    from metdrive_sumo.evaluation.ledger import Job, agent_from_json
+    from metdrive_sumo.evaluation.pool import drive
+    from metdrive_sumo.evaluation.results import record_to_json
+
+    conn.send(record_to_json(drive(Job.from_json(job).route, agent_from_json(agent))))
+    conn.close()
