@@ -153,6 +153,7 @@ LocalPool(1).run(Ledger.start(Path("run"), build_manifest("long", jobs, AgentSpe
     process = subprocess.Popen([sys.executable, "-c", script], cwd=tmp_path)
     wait_until(lambda: in_flight(tmp_path), process)
     (pid,) = in_flight(tmp_path).values()
+    wait_until(lambda: is_gone(pid) or "libsumo" in Path(f"/proc/{pid}/maps").read_text(), process)  # started
     process.kill()  # a route of 1 km in dense traffic has most of a minute to go
     process.wait()
     deadline = time.monotonic() + 3
