@@ -36,7 +36,7 @@ def test_a_folder_with_results_is_never_overwritten_whatever_the_options(
     old.parent.mkdir(parents=True)
     old.write_text("{}")
     out = str(tmp_path / "out")
-    assert "workers must be >= 1" in error_line(capsys, *EVAL, "--nets", "town02", "--routes", "1", "--workers", "0",
+    assert "--workers: must be >= 1" in error_line(capsys, *EVAL, "--nets", "town02", "--routes", "1", "--workers", "0",
                                                 "--out", out)
     assert "already holds results (simulation_results.json)" in \
         error_line(capsys, *EVAL, "--nets", "town02", "--routes", "1", "--out", out)

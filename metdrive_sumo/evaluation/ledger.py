@@ -52,6 +52,7 @@ from pathlib import Path
 from typing import Callable
 
 from metdrive_sumo.agents.registry import AgentSpec, default_checkpoint
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.results import (
     Results, record_from_json, record_to_json, write_json_atomic, write_results,
 )
@@ -67,7 +68,7 @@ CRASHED_STATUS = "Failed - Simulation crashed"
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
 
-class LedgerError(ValueError):
+class LedgerError(UserError):
     """A run folder that cannot be started, resumed or read."""
 
 

@@ -20,6 +20,7 @@ from typing import Protocol
 
 import libsumo
 
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.evaluation.ledger import Job, Ledger, failed_record
 from metdrive_sumo.evaluation.results import record_from_json
@@ -77,7 +78,7 @@ class LocalPool:
 
     def __post_init__(self) -> None:
         if self.workers < 1:
-            raise ValueError(f"workers must be >= 1, got {self.workers}")
+            raise UserError(f"workers must be >= 1, got {self.workers}")
 
     def run(self, ledger: Ledger) -> None:
         context = multiprocessing.get_context("spawn")

@@ -17,6 +17,7 @@ import numpy as np
 import sumolib
 
 from metdrive_sumo.agents.base import Agent
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.criteria import Infraction, RouteCriteria, RouteRecord
 from metdrive_sumo.types import Control, Route, Snapshot
 from metdrive_sumo.world.route import RouteError, random_route, route_lane_ids, route_through
@@ -46,7 +47,7 @@ class RouteJob:
     def __post_init__(self) -> None:
         for name, value in (("seed", self.seed), ("traffic seed", self.traffic_seed)):
             if value is not None and not 0 <= value <= MAX_SEED:
-                raise ValueError(f"route {self.route_id}: {name} {value} is outside what SUMO takes (0 to {MAX_SEED})")
+                raise UserError(f"route {self.route_id}: {name} {value} is outside what SUMO takes (0 to {MAX_SEED})")
 
     @property
     def world_seed(self) -> int:

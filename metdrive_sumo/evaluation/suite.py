@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 from rich.console import Console
 
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.evaluation.ledger import Job, Ledger, build_manifest, job_id, write_results_files
 from metdrive_sumo.evaluation.pool import Executor, LocalPool
@@ -38,13 +39,13 @@ def random_route_jobs(nets: Iterable[str], routes_per_net: int, route_length_m: 
     Each net must have its own label (its file name), which names its results folder."""
     nets = list(nets)
     if routes_per_net < 1:
-        raise ValueError(f"need at least 1 route per net, got {routes_per_net}")
+        raise UserError(f"need at least 1 route per net, got {routes_per_net}")
     labels: dict[str, str] = {}
     for net in nets:
         if nets.count(net) > 1:
-            raise ValueError(f"net {net} is given {nets.count(net)} times")
+            raise UserError(f"net {net} is given {nets.count(net)} times")
         if (other := labels.setdefault(net_label(net), net)) != net:
-            raise ValueError(f"nets {other} and {net} have the same label '{net_label(net)}', which names their "
+            raise UserError(f"nets {other} and {net} have the same label '{net_label(net)}', which names their "
                              f"results folder: give each net its own file name")
     return [RouteJob(net=net, seed=seed + i, route_id=f"{net}-{i}", index=i, route_length_m=route_length_m,
                      traffic=traffic) for net in nets for i in range(routes_per_net)]
@@ -61,15 +62,15 @@ def suite_jobs(routes: list[RouteJob], group: Callable[[RouteJob], str], repetit
     """The jobs of `repetitions` runs of `routes`, with each route's index in its group's results file
     (route i, repetition r: i * repetitions + r, as the leaderboard's route indexer)."""
     if repetitions < 1:
-        raise ValueError(f"need at least 1 repetition, got {repetitions}")
+        raise UserError(f"need at least 1 repetition, got {repetitions}")
     if not routes:
-        raise ValueError("no routes to evaluate")
+        raise UserError("no routes to evaluate")
     jobs: list[Job] = []
     per_group: dict[str, list[str]] = {}
     for route in routes:
         ids = per_group.setdefault(group(route), [])
         if route.route_id in ids:
-            raise ValueError(f"route id {route.route_id!r} appears twice in '{group(route)}'")
+            raise UserError(f"route id {route.route_id!r} appears twice in '{group(route)}'")
         ids.append(route.route_id)
         for repetition in range(repetitions):
             indexed = replace(route, index=(len(ids) - 1) * repetitions + repetition,
@@ -90,7 +91,7 @@ def evaluate(routes: list[RouteJob], suite_name: str, agent: AgentSpec, out_dir:
              executor: Executor | None = None) -> SuiteOutcome:
     """Run (or with `resume` continue) every job of the suite into `out_dir`.
 
-    Raises ValueError/OSError before any route runs for bad input; KeyboardInterrupt after stopping
+    Raises UserError/OSError before any route runs for bad input; KeyboardInterrupt after stopping
     the workers and writing what finished.
     """
     console = console or Console()
