@@ -21,7 +21,6 @@ from metdrive_sumo.cli_options import (CliParser, HelpFormatter, UsageError, add
 from metdrive_sumo.console import make_console
 from metdrive_sumo.data.live import DEFAULT_PORT as LIVE_PORT
 from metdrive_sumo.errors import UserError
-from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS
 from metdrive_sumo.training.recipe import TrainRecipe
@@ -66,7 +65,14 @@ def _add_eval_parser(commands: argparse._SubParsersAction) -> None:
     evaluate.add_argument("--scenario", type=Path, help="a route suite in TOML (scenarios/; default: none)")
     add_agent_options(evaluate)
     add_route_set_options(evaluate, "routes per net")
-    evaluate.add_argument("--out", type=Path, default=Path("runs/eval"), help="results folder")
+    evaluate.add_argument("--repetitions", type=int, default=1, metavar="N",
+                          help="run every route N times, the traffic seed varied per repetition (the first "
+                               "repetition keeps the route's own seed)")
+    evaluate.add_argument("--out", type=Path, default=Path("runs/eval"),
+                          help="the run folder: manifest.json, ledger.jsonl, a results file per net or suite, "
+                               "summary.md; a folder that holds a run is never overwritten")
+    evaluate.add_argument("--resume", action="store_true",
+                          help="continue the stopped run in --out (same options); nothing that finished is rerun")
 
 
 def _add_report_parser(commands: argparse._SubParsersAction) -> None:
@@ -160,8 +166,9 @@ def build_parser() -> argparse.ArgumentParser:
 def _run(args: argparse.Namespace) -> None:
     from metdrive_sumo.agents.registry import make_agent
     from metdrive_sumo.evaluation.progress import ProgressBar
-    from metdrive_sumo.evaluation.results import append_record
+    from metdrive_sumo.evaluation.results import Results, check_writable_dir, write_results
     from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+    from metdrive_sumo.evaluation.suite_progress import record_line
 
     job = RouteJob(net=args.net, seed=args.seed, edges=tuple(args.edges or ()), route_length_m=args.route_length,
                    traffic=args.traffic)
@@ -176,6 +183,7 @@ def _run(args: argparse.Namespace) -> None:
     recorder = _recorder(args, agent, live)  # bad paths fail before the net loads
     context = prepare(job)
     out_path = (args.out or Path("runs") / f"{net_label(args.net)}-seed{args.seed}") / "simulation_results.json"
+    check_writable_dir(out_path.parent)  # before the route is driven, not after
     console.print(f"{args.net}: route of {context.route.length_m:.0f} m, {args.traffic} traffic, seed {args.seed}, "
                   f"agent {args.agent}")
     callbacks = [] if args.quiet else [ProgressBar()]
@@ -186,9 +194,8 @@ def _run(args: argparse.Namespace) -> None:
     try:
         with recorder or nullcontext(), live or nullcontext():
             record = run_route(job, agent, callbacks + ([recorder] if recorder else []), context)
-        out_path.unlink(missing_ok=True)
-        append_record(out_path, record, total_routes=1)
-        _print_record(record)
+        write_results(out_path, Results(total_routes=1, records=(record,)))
+        console.print(record_line(record.route_id, record))
         console.print(f"results: {out_path}")
         if args.record:
             console.print(f"recording: {args.record}")
@@ -227,43 +234,32 @@ def _recorder(args: argparse.Namespace, agent: object, live: LiveServer | None) 
     return Recorder(path, agent, RigConfig.preset(args.preset), live=live)
 
 
-def _print_record(record: RouteRecord) -> None:
-    s = record.scores
-    infractions = ", ".join(f"{key} {len(texts)}" for key, texts in record.infractions.items() if texts) or "none"
-    console.print(f"[bold]{record.route_id}: {record.status}[/]  DS {s.score_composed:.2f}  RC {s.score_route:.2f}  "
-                  f"IS {s.score_penalty:.3f}  infractions: {infractions}  "
-                  f"({record.duration_game_s:.0f} s simulated in {record.duration_system_s:.1f} s)")
-
-
 def _eval(args: argparse.Namespace) -> None:
-    from metdrive_sumo.agents.registry import make_agent
-    from metdrive_sumo.evaluation.route_xml import write_route_xml
-    from metdrive_sumo.evaluation.runner import prepare
     from metdrive_sumo.evaluation.scenario import load_scenario
-    from metdrive_sumo.evaluation.suite import SUMMARY_COLUMNS, random_route_jobs, run_jobs, summary_rows, write_summary
+    from metdrive_sumo.evaluation.suite import (
+        SUMMARY_COLUMNS, crashed_lines, evaluate, random_route_jobs, summary_rows, write_summary,
+    )
 
     if args.scenario:
-        jobs = load_scenario(args.scenario)
-        for job in jobs:
-            prepare(job)  # every route must plan before any runs
-        group = lambda job: args.scenario.stem  # noqa: E731  one leaderboard file for the whole suite
+        routes, name = load_scenario(args.scenario), args.scenario.stem
+        group = lambda route: name  # noqa: E731  one leaderboard file for the whole suite
     elif args.nets:
-        jobs = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed)
-        group = lambda job: net_label(job.net)  # noqa: E731
+        routes, name = random_route_jobs(args.nets, args.routes, args.route_length, args.traffic, args.seed), "eval"
+        group = lambda route: net_label(route.net)  # noqa: E731
     else:
         raise UsageError("eval needs --nets or --scenario")
-    spec = agent_spec(args)
-    make_agent(spec)  # a bad agent or checkpoint fails here, before any worker starts
-    for name in dict.fromkeys(map(group, jobs)):  # a leaderboard route file beside each results file
-        write_route_xml([job for job in jobs if group(job) == name], args.out / name / "routes.xml")
-    console.print(f"{len(jobs)} routes, agent {args.agent}, {args.workers} workers")
-    paths = run_jobs(jobs, spec, args.out, args.workers, lambda job, record: _print_record(record), group)
-    rows = summary_rows(paths)
+    command = "metdrive-sumo " + " ".join(sys.argv[1:])
+    console.print(f"{len(routes)} routes x {args.repetitions} repetitions, agent {args.agent}, {args.workers} workers")
+    outcome = evaluate(routes, name, agent_spec(args), args.out, group=group, repetitions=args.repetitions,
+                       workers=args.workers, resume=args.resume, console=console, command=command)
+    rows, crashed = summary_rows(outcome.ledger), crashed_lines(outcome.ledger)
     table = Table(*SUMMARY_COLUMNS)
     for row in rows:
         table.add_row(*row)
     console.print(table)
-    write_summary(args.out / "summary.md", "metdrive-sumo " + " ".join(sys.argv[1:]), rows)
+    for line in crashed:
+        console.print(f"[red]simulation crashed: {line}")
+    write_summary(args.out / "summary.md", command, rows, crashed)
     console.print(f"results: {args.out}")
 
 

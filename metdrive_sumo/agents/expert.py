@@ -14,7 +14,7 @@ import numpy as np
 import sumolib
 
 from metdrive_sumo.control.pid import pursuit_steer
-from metdrive_sumo.types import ActorKind, Command, Control, Route, Snapshot
+from metdrive_sumo.types import ActorKind, Control, Route, Snapshot
 from metdrive_sumo.world.ego import EgoParams
 
 

@@ -17,6 +17,7 @@ import numpy as np
 import sumolib
 
 from metdrive_sumo.agents.base import Agent
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.criteria import Infraction, RouteCriteria, RouteRecord
 from metdrive_sumo.types import Control, Route, Snapshot
 from metdrive_sumo.world.route import RouteError, random_route, route_lane_ids, route_through
@@ -24,13 +25,16 @@ from metdrive_sumo.world.sumo import SumoWorld, WorldConfig, read_net
 from metdrive_sumo.world.towns import resolve_net
 from metdrive_sumo.world.traffic import population_for
 
+MAX_SEED = 2**31 - 1
+"""The largest seed SUMO's ``--seed`` takes (a C int; numpy also refuses negative seeds)."""
+
 
 @dataclass(frozen=True)
 class RouteJob:
     """Everything needed to run one route anywhere: plain, picklable, serialisable data."""
 
     net: str  # town name or path to a .net.xml / .xodr
-    seed: int = 0
+    seed: int = 0  # the random route's seed, and the traffic's unless traffic_seed is set
     route_id: str = "0"
     index: int = 0
     edges: tuple[str, ...] = ()  # an explicit route; empty = random route of route_length_m
@@ -38,6 +42,17 @@ class RouteJob:
     traffic: str = "dense"
     step_length_s: float = 0.05
     policy_hz: float = 10.0
+    traffic_seed: int | None = None  # SUMO's and the background traffic's seed (None: seed)
+
+    def __post_init__(self) -> None:
+        for name, value in (("seed", self.seed), ("traffic seed", self.traffic_seed)):
+            if value is not None and not 0 <= value <= MAX_SEED:
+                raise UserError(f"route {self.route_id}: {name} {value} is outside what SUMO takes (0 to {MAX_SEED})")
+
+    @property
+    def world_seed(self) -> int:
+        """The seed of the simulation: SUMO's and the background traffic's."""
+        return self.seed if self.traffic_seed is None else self.traffic_seed
 
     @property
     def steps_per_action(self) -> int:
@@ -80,8 +95,8 @@ def prepare(job: RouteJob, net: sumolib.net.Net | None = None) -> EpisodeContext
 
 def job_world(job: RouteJob, context: EpisodeContext) -> SumoWorld:
     """The job's world (not started yet: enter it): its town, route, traffic density and seed."""
-    return SumoWorld(context.net_path, context.net, context.route, population_for(context.net, job.traffic), job.seed,
-                     WorldConfig(step_length_s=job.step_length_s))
+    return SumoWorld(context.net_path, context.net, context.route, population_for(context.net, job.traffic),
+                     job.world_seed, WorldConfig(step_length_s=job.step_length_s))
 
 
 def route_criteria(job: RouteJob, context: EpisodeContext, world: SumoWorld) -> RouteCriteria:

@@ -19,7 +19,7 @@ from itertools import pairwise
 import numpy as np
 import sumolib
 
-from metdrive_sumo.errors import ConfigError, UserError
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.types import POINT_SPACING_M, Command, Route
 
 VCLASS = "passenger"
