@@ -29,6 +29,7 @@ import math
 import torch
 from torch import nn
 
+from metdrive_sumo.data.features import HISTORY_FEATURES
 
 from .config import ModelConfig
 
