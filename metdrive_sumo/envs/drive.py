@@ -42,6 +42,7 @@ from gymnasium import spaces
 from metdrive_sumo.agents.metdrive import ego_record
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, waypoints_to_control
 from metdrive_sumo.data.features import next_target
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.envs.observations import sensor_observation, sensor_space, state_observation, state_space
 from metdrive_sumo.evaluation.criteria import Infraction, RouteCriteria, RouteEnd
 from metdrive_sumo.evaluation.runner import RouteJob, job_world, prepare, route_criteria
@@ -56,7 +57,7 @@ from metdrive_sumo.world.traffic import DENSITIES, population_for
 ACTIONS = ("controls", "waypoints")
 
 
-class EnvError(ValueError):
+class EnvError(UserError):
     """A bad option of the environment, or a call it cannot answer (a step after the end)."""
 
 

@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.studies.encounters import Encounter, EncounterLog
@@ -34,7 +35,7 @@ TURN_DIRECTIONS = {"straight": "s", "left": "lL", "right": "rR"}
 COLLISION_KEYS = ("collisions_vehicle", "collisions_pedestrian", "collisions_layout")
 
 
-class StudyError(ValueError):
+class StudyError(UserError):
     """A study file that cannot be read."""
 
 
