@@ -8,7 +8,7 @@
    parallel worker processes.
 
     python bench/bench_recording.py [--towns town02 town05] [--seed 1] [--collect-nets town01 town03]
-                                    [--collect-routes 2] [--workers 2] [--out /tmp/bench-collect]
+                                    [--collect-routes 2] [--workers 2] [--out DIR]
 """
 
 from __future__ import annotations

@@ -9,7 +9,7 @@
 3. Driving: one learned-agent ``act()`` (rig + JPEG + features + network + PID) in the real
    town02 closed loop, against the network's forward pass alone and the rig alone, 1 thread.
 
-    /work/venv/bin/python bench/bench_training.py [--data DIR] [--batch 32] [--sim-seconds 20]
+    python bench/bench_training.py [--data DIR] [--batch 32] [--sim-seconds 20]
 """
 
 from __future__ import annotations
