@@ -76,10 +76,11 @@ def run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
 
 
 def route_record(results: Path) -> dict:
-    """The results file with the one field that depends on the machine's speed dropped."""
+    """The results file without the fields of when and how fast it ran."""
     data = json.loads(results.read_text())
     for record in data["_checkpoint"]["records"]:
         del record["meta"]["duration_system"]
+        del record["timestamp"]
     return data
 
 
