@@ -84,6 +84,45 @@ def _add_report_parser(commands: argparse._SubParsersAction) -> None:
     report.add_argument("--out", type=Path, required=True, help="folder of report.md, report.json and the plots")
 
 
+def _add_zenoh_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--zenoh-config", type=Path, metavar="FILE",
+                        help="a zenoh JSON5 configuration (TLS, access control, a zenohd router) under the "
+                             "endpoint options (default: none; multicast scouting stays off)")
+
+
+def _add_coordinator_parser(commands: argparse._SubParsersAction) -> None:
+    coordinator = add_command(commands, "coordinator", "hold a run ledger and hand its jobs to `worker`s over "
+                              "zenoh; exits with eval's summary once every job has its record", _coordinator)
+    for action in build_parser_for("eval")._actions:
+        if action.dest not in ("help", "workers"):
+            coordinator._add_action(action)
+    coordinator.add_argument("--listen", default="tcp/127.0.0.1:7447", metavar="ENDPOINT",
+                             help="zenoh endpoint the workers connect to (loopback by default; "
+                                  "tcp/0.0.0.0:7447 for other machines)")
+    coordinator.add_argument("--lease-s", type=positive_float, default=30.0,
+                             help="a job whose worker renews nothing for this long is handed out again")
+    _add_zenoh_options(coordinator)
+
+
+def _add_worker_parser(commands: argparse._SubParsersAction) -> None:
+    worker = add_command(commands, "worker", "pull jobs from a `coordinator` and drive each in its own process",
+                         _worker)
+    worker.add_argument("--connect", default="tcp/127.0.0.1:7447", metavar="ENDPOINT", help="the coordinator")
+    worker.add_argument("--slots", type=int, default=1, help="jobs at a time (one process each)")
+    worker.add_argument("--live-hz", type=positive_float, default=2.0, help="live samples per second and job")
+    worker.add_argument("--spool", type=Path, default=None,
+                        help="results wait here until acknowledged (default ~/.cache/metdrive-sumo/worker-spool)")
+    worker.add_argument("--forever", action="store_true", help="after a run is done, wait for the next")
+    _add_zenoh_options(worker)
+
+
+def _add_watch_parser(commands: argparse._SubParsersAction) -> None:
+    watch = add_command(commands, "watch", "a live table of the runs behind a coordinator: workers and jobs", _watch)
+    watch.add_argument("--connect", default="tcp/127.0.0.1:7447", metavar="ENDPOINT", help="the coordinator")
+    watch.add_argument("--once", action="store_true", help="print one snapshot and exit")
+    _add_zenoh_options(watch)
+
+
 def _add_collect_parser(commands: argparse._SubParsersAction) -> None:
     collect = add_command(commands, "collect", "record expert episodes over many routes: the training dataset",
                        _collect)
@@ -150,8 +189,9 @@ def _add_nets_parser(commands: argparse._SubParsersAction) -> None:
     build.add_argument("names", nargs="*", help="towns to build (default: all)")
 
 
-SUBCOMMAND_PARSERS = (_add_run_parser, _add_eval_parser, _add_report_parser, _add_collect_parser, _add_train_parser, _add_pipeline_parser,
-                      _add_render_parser, _add_nets_parser)  # one function per subcommand, in --help order
+SUBCOMMAND_PARSERS = (_add_run_parser, _add_eval_parser, _add_report_parser, _add_coordinator_parser,
+                      _add_worker_parser, _add_watch_parser, _add_collect_parser, _add_train_parser,
+                      _add_pipeline_parser, _add_render_parser, _add_nets_parser)  # one function per subcommand, in --help order
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -234,7 +274,14 @@ def _recorder(args: argparse.Namespace, agent: object, live: LiveServer | None) 
     return Recorder(path, agent, RigConfig.preset(args.preset), live=live)
 
 
-def _eval(args: argparse.Namespace) -> None:
+def build_parser_for(name: str) -> argparse.ArgumentParser:
+    """The parser of one subcommand (to share its options)."""
+    commands = CliParser(prog="metdrive-sumo").add_subparsers(parser_class=CliParser)
+    next(add for add in SUBCOMMAND_PARSERS if add.__name__ == f"_add_{name}_parser")(commands)
+    return commands.choices[name]
+
+
+def _eval(args: argparse.Namespace, executor: object = None) -> None:
     from metdrive_sumo.evaluation.scenario import load_scenario
     from metdrive_sumo.evaluation.suite import (
         SUMMARY_COLUMNS, crashed_lines, evaluate, random_route_jobs, summary_rows, write_summary,
@@ -249,9 +296,11 @@ def _eval(args: argparse.Namespace) -> None:
     else:
         raise UsageError("eval needs --nets or --scenario")
     command = "metdrive-sumo " + " ".join(sys.argv[1:])
-    console.print(f"{len(routes)} routes x {args.repetitions} repetitions, agent {args.agent}, {args.workers} workers")
+    workers = f"{args.workers} workers" if executor is None else f"workers over zenoh on {args.listen}"
+    console.print(f"{len(routes)} routes x {args.repetitions} repetitions, agent {args.agent}, {workers}")
     outcome = evaluate(routes, name, agent_spec(args), args.out, group=group, repetitions=args.repetitions,
-                       workers=args.workers, resume=args.resume, console=console, command=command)
+                       workers=getattr(args, "workers", 1), resume=args.resume, console=console, command=command,
+                       executor=executor)
     rows, crashed = summary_rows(outcome.ledger), crashed_lines(outcome.ledger)
     table = Table(*SUMMARY_COLUMNS)
     for row in rows:
@@ -273,6 +322,46 @@ def _report(args: argparse.Namespace) -> None:
                       f"{agent['RC']['mean']:.1f}", f"{agent['IS']['mean']:.3f}")
     console.print(table)
     console.print(f"report: {args.out / 'report.md'}")
+
+
+def _coordinator(args: argparse.Namespace) -> None:
+    from metdrive_sumo.distributed.coordinator import ZenohExecutor
+
+    ready = lambda run: console.print(f"run {run}: serving jobs on {args.listen}")  # noqa: E731
+    _eval(args, ZenohExecutor(args.listen, args.lease_s, args.zenoh_config, ready))
+
+
+def _worker(args: argparse.Namespace) -> None:
+    import zenoh
+
+    from metdrive_sumo.distributed import keys
+    from metdrive_sumo.distributed.worker import DEFAULT_SPOOL, Worker, work_for_runs
+
+    with zenoh.open(keys.zenoh_config(connect=args.connect, config_file=args.zenoh_config)) as session:
+        worker = Worker(session, args.slots, args.live_hz, args.spool or DEFAULT_SPOOL,
+                        log=lambda line: console.print(line, highlight=False))
+        work_for_runs(session, worker, args.forever)
+
+
+def _watch(args: argparse.Namespace) -> None:
+    import time
+
+    import zenoh
+    from rich.console import Group
+    from rich.live import Live
+
+    from metdrive_sumo.distributed import keys
+    from metdrive_sumo.distributed.live import snapshot_tables
+
+    with zenoh.open(keys.zenoh_config(connect=args.connect, config_file=args.zenoh_config)) as session:
+        samples = session.declare_subscriber(keys.key("*", "live", "**"), zenoh.handlers.RingChannel(256))
+        if args.once:
+            console.print(Group(*snapshot_tables(session, 1.5, samples)))
+            return
+        with Live(console=console, auto_refresh=False) as live:
+            while True:
+                live.update(Group(*snapshot_tables(session, 1.0, samples)), refresh=True)
+                time.sleep(0.1)
 
 
 def _collect(args: argparse.Namespace) -> None:

@@ -24,7 +24,7 @@ from metdrive_sumo.errors import UserError
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.evaluation.ledger import Job, Ledger, failed_record
 from metdrive_sumo.evaluation.results import record_from_json
-from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+from metdrive_sumo.evaluation.runner import Callback, RouteJob, prepare, run_route
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.worker import work
 
@@ -38,7 +38,7 @@ class Executor(Protocol):
         """Return once every job has a result; a KeyboardInterrupt stops the workers and propagates."""
 
 
-def drive(route: RouteJob, agent: AgentSpec) -> RouteRecord:
+def drive(route: RouteJob, agent: AgentSpec, callbacks: list[Callback] = ()) -> RouteRecord:
     """One route by a fresh agent; an exception becomes a failed record with the leaderboard's status."""
     if agent.name != "expert":  # torch only where a learned agent drives
         from metdrive_sumo.model.inference import use_driving_threads
@@ -53,7 +53,7 @@ def drive(route: RouteJob, agent: AgentSpec) -> RouteRecord:
     except Exception as error:  # noqa: BLE001
         return failed_record(route, _status("Simulation crashed", error))
     try:
-        return run_route(route, driver, context=context)
+        return run_route(route, driver, list(callbacks), context)
     except libsumo.TraCIException as error:
         return failed_record(route, _status("Simulation crashed", error), context.route.length_m)
     except Exception as error:  # noqa: BLE001
@@ -107,18 +107,7 @@ class LocalPool:
 
     @staticmethod
     def _start(context: multiprocessing.context.SpawnContext, ledger: Ledger, job: Job) -> _Running:
-        receiver, sender = context.Pipe(duplex=False)
-        process = context.Process(target=work, args=(sender, os.getpid(), job.to_json(), ledger.manifest["agent"]),
-                                  name=f"route {job.id}", daemon=True)
-        if threading.current_thread() is threading.main_thread():
-            handler = signal.signal(signal.SIGINT, signal.SIG_IGN)  # the child starts with SIGINT ignored
-            try:
-                process.start()
-            finally:
-                signal.signal(signal.SIGINT, handler)
-        else:
-            process.start()
-        sender.close()
+        process, receiver = start_job_process(context, job, ledger.manifest["agent"])
         attempt = ledger.claim(job.id, worker=f"{socket.gethostname()}:{process.pid}")
         return _Running(job, attempt, process, receiver)
 
@@ -142,6 +131,25 @@ class LocalPool:
             f"worker exited with code {code} and no result"
         ledger.fail(task.job.id, task.attempt, reason)
         return True
+
+
+def start_job_process(context: multiprocessing.context.SpawnContext, job: Job, agent: dict, live_hz: float = 0.0
+                      ) -> tuple[multiprocessing.process.BaseProcess, Connection]:
+    """A process driving `job` (body: `worker.work`), started with SIGINT ignored and bound to this
+    process's life, and the end of the pipe its record (and, with `live_hz`, its live samples) arrive on."""
+    receiver, sender = context.Pipe(duplex=False)
+    process = context.Process(target=work, args=(sender, os.getpid(), job.to_json(), agent, live_hz),
+                              name=f"route {job.id}", daemon=True)
+    if threading.current_thread() is threading.main_thread():
+        handler = signal.signal(signal.SIGINT, signal.SIG_IGN)  # the child starts with SIGINT ignored
+        try:
+            process.start()
+        finally:
+            signal.signal(signal.SIGINT, handler)
+    else:
+        process.start()
+    sender.close()
+    return process, receiver
 
 
 def _reap(task: _Running) -> None:

@@ -22,14 +22,19 @@ def die_with_parent(parent_pid: int) -> None:
         os._exit(1)
 
 
-def work(conn: Connection, parent_pid: int, job: dict, agent: dict) -> None:
+def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: float = 0.0) -> None:
     """Drive the job (`ledger.Job.to_json`) with a fresh agent (a manifest's "agent") and send its record
-    as JSON; Ctrl-C is the parent's to handle."""
+    as JSON (with `live_hz`, ``{"live": sample}`` messages before it); Ctrl-C is the parent's to handle."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     die_with_parent(parent_pid)
     from metdrive_sumo.evaluation.ledger import Job, agent_from_json
     from metdrive_sumo.evaluation.pool import drive
     from metdrive_sumo.evaluation.results import record_to_json
 
-    conn.send(record_to_json(drive(Job.from_json(job).route, agent_from_json(agent))))
+    callbacks = []
+    if live_hz > 0:
+        from metdrive_sumo.distributed.live import LiveSender
+
+        callbacks.append(LiveSender(conn.send, live_hz))
+    conn.send(record_to_json(drive(Job.from_json(job).route, agent_from_json(agent), callbacks)))
     conn.close()

@@ -1,0 +1,94 @@
+"""The zenoh protocol of a distributed run: every key expression and payload, in one place.
+
+Every key lives under ``metdrive/<run-id>/``; the run id is derived from the run manifest (the same
+after ``--resume``), so messages of other runs never match. Payloads are JSON objects.
+
+=====================================  ===========  ========================================================
+key                                    primitive    payload
+=====================================  ===========  ========================================================
+``metdrive/<run>/run``                 queryable    reply ``{"run", "agent", "checkpoints_sha256",
+                                       (coord.)     "source_sha256", "lease_s", "total", "done", "running"}``
+``metdrive/<run>/claim``               queryable    query ``{"worker"}``; reply ``{"job", "attempt", "token",
+                                       (coord.)     "checkpoints_sha256", "source_sha256", "lease_s"}``, or
+                                                    ``{"wait": true}`` (all handed out) or ``{"done": true}``
+``metdrive/<run>/renew``               queryable    query ``{"attempt"}``; reply ``{"ok": bool}`` (false: the
+                                       (coord.)     attempt lost its lease or its job has a result)
+``metdrive/<run>/result``              queryable    query ``{"job", "attempt", "record"}``; reply
+                                       (coord.)     ``{"status": "accepted" | "rejected"}``
+``metdrive/<run>/attempt/<token>``     liveliness   held by the worker while it runs the attempt
+``metdrive/<run>/worker/<worker>``     liveliness   held by a worker while it is connected
+``metdrive/<run>/live/<worker>/<job>`` put          ``{"job", "worker", "time_s", "wall_s", "x_m", "y_m",
+                                                    "speed_mps", "route_m", "route_length_m", "progress_pct",
+                                                    "score_pct", "infractions": {key: count}}`` at ``--live-hz``
+=====================================  ===========  ========================================================
+
+``<token>`` is the first 16 hex digits of the SHA-256 of the ledger attempt id; ``<worker>`` is
+``host-pid``; ``<job>`` is the ledger job id (``GROUP/ROUTE_ID/repN``, several chunks).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+from pathlib import Path
+
+import zenoh
+
+PREFIX = "metdrive"
+DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
+QUERY_TIMEOUT_S = 3.0
+_UNSAFE = re.compile(r"[^A-Za-z0-9_.\-/]")
+
+
+def run_id(manifest: dict) -> str:
+    """A run's id: from what the manifest fixes (suite, agent, code, creation time), stable across resumes."""
+    fixed = {key: manifest.get(key) for key in ("suite", "agent", "checkpoints_sha256", "code", "created_utc")}
+    return hashlib.sha256(json.dumps(fixed, sort_keys=True, default=str).encode()).hexdigest()[:12]
+
+
+def key(run: str, *chunks: str) -> str:
+    """``metdrive/<run>/<chunks...>``, with characters zenoh reserves (``* $ # ?``, spaces) replaced."""
+    return "/".join([PREFIX, run, *(_UNSAFE.sub("_", chunk).strip("/") for chunk in chunks)])
+
+
+def run_of(key_expr: object) -> str:
+    """The run id of a key under ``metdrive/<run>/``."""
+    return str(key_expr).split("/")[1]
+
+
+def attempt_token(attempt: str) -> str:
+    return hashlib.sha256(attempt.encode()).hexdigest()[:16]
+
+
+def encode(data: dict) -> bytes:
+    return json.dumps(data, separators=(",", ":")).encode()
+
+
+def decode(payload: zenoh.ZBytes | None) -> dict:
+    return json.loads(bytes(payload)) if payload is not None else {}
+
+
+def zenoh_config(*, listen: str | None = None, connect: str | None = None, config_file: Path | None = None
+                 ) -> zenoh.Config:
+    """The session configuration: a router listening on `listen` (the coordinator) or a client of
+    `connect`; multicast scouting off. A `config_file` (zenoh JSON5: TLS, access control, a zenohd
+    router) is the base, the endpoints given on the command line override its own."""
+    config = zenoh.Config.from_file(str(config_file)) if config_file else zenoh.Config()
+    config.insert_json5("scouting/multicast/enabled", "false")
+    if listen:
+        config.insert_json5("mode", '"router"')
+        config.insert_json5("listen/endpoints", json.dumps([listen]))
+    if connect:
+        config.insert_json5("mode", '"client"')
+        config.insert_json5("connect/endpoints", json.dumps([connect]))
+        config.insert_json5("connect/timeout_ms", "-1")  # wait for a router that is not up yet
+    return config
+
+
+def query(session: zenoh.Session, key_expr: str, request: dict, timeout_s: float = QUERY_TIMEOUT_S) -> dict | None:
+    """The first ok reply to a get, or None (no queryable answered in time)."""
+    for reply in session.get(key_expr, payload=encode(request), timeout=timeout_s):
+        if reply.ok is not None:
+            return decode(reply.ok.payload)
+    return None
