@@ -1,0 +1,232 @@
+"""Distributed evaluation with real processes on loopback, real zenoh and real SUMO: a worker SIGKILLed
+or SIGSTOPped mid-route, a coordinator killed and resumed, a stale attempt's result rejected, a worker
+with another checkpoint refused, and the liveliness behaviour the protocol relies on. Short routes,
+light traffic, the expert; each test on its own port."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+import pytest
+import zenoh
+
+from metdrive_sumo.agents.registry import default_checkpoint
+from metdrive_sumo.distributed import keys
+from metdrive_sumo.evaluation.ledger import Job, failed_record
+from metdrive_sumo.evaluation.results import record_to_json
+
+CLI = [sys.executable, "-c", "import sys; from metdrive_sumo.cli import main; sys.exit(main())"]
+WAIT_S = 240.0
+
+
+def suite(folder: Path, seeds: tuple[int, ...], length_m: float = 150.0) -> None:
+    (folder / "suite.toml").write_text("traffic = 'light'\n" + "".join(
+        f"[[route]]\nnet = 'town02'\nseed = {seed}\nlength_m = {length_m}\n" for seed in seeds))
+
+
+def start(folder: Path, *args: str) -> subprocess.Popen[str]:
+    return subprocess.Popen([*CLI, *args], cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+
+
+def coordinator(folder: Path, port: int, *extra: str) -> subprocess.Popen[str]:
+    return start(folder, "coordinator", "--scenario", "suite.toml", "--agent", "expert", "--out", "run",
+                 "--listen", f"tcp/127.0.0.1:{port}", *extra)
+
+
+def worker(folder: Path, port: int, name: str) -> subprocess.Popen[str]:
+    return start(folder, "worker", "--connect", f"tcp/127.0.0.1:{port}", "--spool", f"spool-{name}")
+
+
+def finish(process: subprocess.Popen[str], timeout_s: float = WAIT_S) -> tuple[int, str]:
+    out, _ = process.communicate(timeout=timeout_s)
+    return process.returncode, out
+
+
+def entries(folder: Path) -> list[dict]:
+    path = folder / "run" / "ledger.jsonl"
+    text = path.read_text() if path.exists() else ""
+    return [json.loads(line) for line in text.splitlines(keepends=True) if line.endswith("\n")]
+
+
+def wait_for(condition, timeout_s: float = WAIT_S) -> None:
+    deadline_s = time.monotonic() + timeout_s
+    while not condition():
+        assert time.monotonic() < deadline_s, "timed out"
+        time.sleep(0.2)
+
+
+def claimed_by(folder: Path, process: subprocess.Popen[str]) -> list[dict]:
+    return [e for e in entries(folder) if e["kind"] == "claim" and e["worker"].endswith(f"-{process.pid}")]
+
+
+def kill_all(*processes: subprocess.Popen[str]) -> None:
+    for process in processes:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.communicate(timeout=30)
+
+
+def one_record_per_job(folder: Path, jobs: int) -> list[dict]:
+    results = [e for e in entries(folder) if e["kind"] == "result"]
+    assert sorted(Counter(e["job"] for e in results).values()) == [1] * jobs
+    assert not any(e["crashed"] for e in results)
+    return results
+
+
+def client(port: int) -> zenoh.Session:
+    return zenoh.open(keys.zenoh_config(connect=f"tcp/127.0.0.1:{port}"))
+
+
+def next_sample(handler: zenoh.Handler, timeout_s: float) -> zenoh.Sample | None:
+    deadline_s = time.monotonic() + timeout_s
+    while (sample := handler.try_recv()) is None and time.monotonic() < deadline_s:
+        time.sleep(0.01)
+    return sample
+
+
+def test_a_sigkilled_process_liveliness_token_vanishes_for_a_subscriber():
+    holder = subprocess.Popen([sys.executable, "-c", (
+        "import time, zenoh; from metdrive_sumo.distributed import keys\n"
+        "s = zenoh.open(keys.zenoh_config(listen='tcp/127.0.0.1:17510'))\n"
+        "token = s.liveliness().declare_token('metdrive/test/attempt/t1'); print('up', flush=True); time.sleep(120)")],
+        stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "up"
+        with client(17510) as session:
+            seen = session.liveliness().declare_subscriber("metdrive/test/attempt/*", history=True)
+            first = next_sample(seen, 30.0)
+            assert first is not None and first.kind == zenoh.SampleKind.PUT and str(first.key_expr) == "metdrive/test/attempt/t1"
+            holder.kill()
+            gone = next_sample(seen, 5.0)
+            assert gone is not None and gone.kind == zenoh.SampleKind.DELETE
+    finally:
+        holder.kill()
+        holder.wait(timeout=10)
+
+
+def test_three_workers_one_sigkilled_mid_route_give_one_record_per_job(tmp_path):
+    suite(tmp_path, (1, 2, 3, 4))
+    coord = coordinator(tmp_path, 17511)
+    workers = [worker(tmp_path, 17511, name) for name in "abc"]
+    try:
+        victim = workers[0]
+        wait_for(lambda: claimed_by(tmp_path, victim))
+        time.sleep(2.0)  # mid-route (or still loading: the job is lost either way)
+        victim_job = claimed_by(tmp_path, victim)[-1]["job"]
+        watch = finish(start(tmp_path, "watch", "--connect", "tcp/127.0.0.1:17511", "--once"), 60)
+        os.killpg(victim.pid, signal.SIGKILL)
+        code, out = finish(coord)
+        assert code == 0, out
+        results = one_record_per_job(tmp_path, 4)
+        failures = [e for e in entries(tmp_path) if e["kind"] == "infra_failure"]
+        if victim_job not in {e["job"] for e in results if e["attempt"] in
+                              {c["attempt"] for c in claimed_by(tmp_path, victim)}}:
+            assert [(e["job"], "liveliness" in e["reason"]) for e in failures] == [(victim_job, True)]
+        assert watch[0] == 0 and "workers" in watch[1], watch[1]
+        for other in workers[1:]:
+            assert finish(other, 60)[0] == 0
+    finally:
+        kill_all(coord, *workers)
+
+
+def test_a_sigstopped_worker_loses_its_job_after_the_lease(tmp_path):
+    suite(tmp_path, (2,))
+    coord = coordinator(tmp_path, 17512, "--lease-s", "4")
+    hung = worker(tmp_path, 17512, "hung")
+    other = None
+    try:
+        wait_for(lambda: claimed_by(tmp_path, hung))
+        os.killpg(hung.pid, signal.SIGSTOP)
+        other = worker(tmp_path, 17512, "other")
+        code, out = finish(coord)
+        assert code == 0, out
+        results = one_record_per_job(tmp_path, 1)
+        failures = [e for e in entries(tmp_path) if e["kind"] == "infra_failure"]
+        assert len(failures) == 1 and "lease" in failures[0]["reason"]
+        assert results[0]["attempt"] != failures[0]["attempt"]
+        assert results[0]["attempt"] not in {c["attempt"] for c in claimed_by(tmp_path, hung)}
+    finally:
+        if hung.poll() is None:
+            os.killpg(hung.pid, signal.SIGCONT)
+        kill_all(coord, hung, *([other] if other else []))
+
+
+def test_a_stale_attempts_result_is_rejected_and_the_first_result_wins(tmp_path):
+    suite(tmp_path, (1,))
+    coord = coordinator(tmp_path, 17513, "--lease-s", "1.5")
+    try:
+        with client(17513) as session:
+            info = None
+            while info is None:
+                replies = [r for r in session.get(keys.key("*", "run"), timeout=2.0) if r.ok is not None]
+                info = keys.decode(replies[0].ok.payload) if replies else None
+                assert coord.poll() is None
+            run = info["run"]
+            claim = keys.query(session, keys.key(run, "claim"), {"worker": "test"})
+            job = Job.from_json(claim["job"])
+            record = record_to_json(failed_record(job.route, "Failed - Agent crashed (test)"))
+            wait_for(lambda: any(e["kind"] == "infra_failure" for e in entries(tmp_path)), 30)  # the lease ran out
+            stale = {"job": job.id, "attempt": claim["attempt"], "record": record}
+            assert keys.query(session, keys.key(run, "result"), stale) == {"status": "rejected"}
+            fresh = keys.query(session, keys.key(run, "claim"), {"worker": "test"})
+            assert fresh["attempt"] != claim["attempt"]
+            answer = {"job": job.id, "attempt": fresh["attempt"], "record": record}
+            assert keys.query(session, keys.key(run, "result"), answer) == {"status": "accepted"}
+            assert keys.query(session, keys.key(run, "result"), answer) == {"status": "rejected"}
+            assert keys.query(session, keys.key(run, "claim"), {"worker": "test"}) == {"done": True}
+            assert keys.query(session, keys.key("other-run", "claim"), {"worker": "test"}, 0.5) is None
+        code, out = finish(coord)
+        assert code == 0, out
+        assert [e["attempt"] for e in entries(tmp_path) if e["kind"] == "result"] == [fresh["attempt"]]
+    finally:
+        kill_all(coord)
+
+
+def test_a_resumed_coordinator_reruns_no_finished_job(tmp_path):
+    suite(tmp_path, (1, 3, 4))
+    coord = coordinator(tmp_path, 17514)
+    work = worker(tmp_path, 17514, "a")
+    resumed = None
+    try:
+        wait_for(lambda: any(e["kind"] == "result" for e in entries(tmp_path)))
+        os.killpg(coord.pid, signal.SIGKILL)
+        coord.communicate(timeout=30)
+        done_before = {e["job"] for e in entries(tmp_path) if e["kind"] == "result"}
+        resumed = coordinator(tmp_path, 17514, "--resume")
+        code, out = finish(resumed)
+        assert code == 0, out
+        assert "resuming" in out
+        one_record_per_job(tmp_path, 3)
+        claims = Counter(e["job"] for e in entries(tmp_path) if e["kind"] == "claim")
+        assert all(claims[job] == 1 for job in done_before)
+        assert finish(work, 60)[0] == 0
+    finally:
+        kill_all(coord, work, *([resumed] if resumed else []))
+
+
+def test_a_worker_with_another_checkpoint_refuses_the_run(tmp_path):
+    here, there = tmp_path / "coordinator", tmp_path / "worker"
+    for folder in (here, there):
+        folder.mkdir()
+        shutil.copyfile(default_checkpoint("metdrive"), folder / "model.pt")
+    with open(there / "model.pt", "ab") as stream:
+        stream.write(b"\0")
+    suite(here, (1,))
+    coord = start(here, "coordinator", "--scenario", "suite.toml", "--checkpoint", "model.pt", "--out", "run",
+                  "--listen", "tcp/127.0.0.1:17515")
+    try:
+        code, out = finish(worker(there, 17515, "a"))
+        assert code == 2
+        assert "error: run" in out and "checkpoint model.pt here has SHA-256" in out, out
+        assert not [e for e in entries(here) if e["kind"] == "claim"]
+    finally:
+        kill_all(coord)
