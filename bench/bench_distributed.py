@@ -40,7 +40,7 @@ def records(folder: Path) -> dict[str, dict]:
     entries = [json.loads(line) for line in (folder / "run" / "ledger.jsonl").read_text().splitlines()]
     results = [e for e in entries if e["kind"] == "result"]
     assert len({e["job"] for e in results}) == len(results), "a job recorded twice"
-    return {e["job"]: {k: v for k, v in e["record"].items() if k not in ("meta",)}
+    return {e["job"]: {k: v for k, v in e["record"].items() if k not in ("meta", "timestamp")}
             | {"meta": {k: v for k, v in e["record"].get("meta", {}).items() if "system" not in k}}
             for e in results}
 

@@ -353,7 +353,12 @@ def _watch(args: argparse.Namespace) -> None:
     from metdrive_sumo.distributed import keys
     from metdrive_sumo.distributed.live import snapshot_tables
 
-    with zenoh.open(keys.zenoh_config(connect=args.connect, config_file=args.zenoh_config)) as session:
+    config = keys.zenoh_config(connect=args.connect, config_file=args.zenoh_config, connect_timeout_s=10.0)
+    try:
+        session = zenoh.open(config)
+    except zenoh.ZError as error:
+        raise UserError(f"no coordinator reachable at {args.connect} ({error})") from None
+    with session:
         samples = session.declare_subscriber(keys.key("*", "live", "**"), zenoh.handlers.RingChannel(256))
         if args.once:
             console.print(Group(*snapshot_tables(session, 1.5, samples)))

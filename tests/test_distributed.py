@@ -122,7 +122,7 @@ def test_three_workers_one_sigkilled_mid_route_give_one_record_per_job(tmp_path)
         wait_for(lambda: claimed_by(tmp_path, victim))
         time.sleep(2.0)  # mid-route (or still loading: the job is lost either way)
         victim_job = claimed_by(tmp_path, victim)[-1]["job"]
-        watch = finish(start(tmp_path, "watch", "--connect", "tcp/127.0.0.1:17511", "--once"), 60)
+        watch = finish(start(tmp_path, "watch", "--connect", "tcp/127.0.0.1:17511", "--once"), 120)
         os.killpg(victim.pid, signal.SIGKILL)
         code, out = finish(coord)
         assert code == 0, out

@@ -69,10 +69,10 @@ def decode(payload: zenoh.ZBytes | None) -> dict:
     return json.loads(bytes(payload)) if payload is not None else {}
 
 
-def zenoh_config(*, listen: str | None = None, connect: str | None = None, config_file: Path | None = None
-                 ) -> zenoh.Config:
+def zenoh_config(*, listen: str | None = None, connect: str | None = None, config_file: Path | None = None,
+                 connect_timeout_s: float | None = None) -> zenoh.Config:
     """The session configuration: a router listening on `listen` (the coordinator) or a client of
-    `connect`; multicast scouting off. A `config_file` (zenoh JSON5: TLS, access control, a zenohd
+    `connect` (waiting for it `connect_timeout_s`, default: as long as it takes); multicast scouting off. A `config_file` (zenoh JSON5: TLS, access control, a zenohd
     router) is the base, the endpoints given on the command line override its own."""
     config = zenoh.Config.from_file(str(config_file)) if config_file else zenoh.Config()
     config.insert_json5("scouting/multicast/enabled", "false")
@@ -82,7 +82,8 @@ def zenoh_config(*, listen: str | None = None, connect: str | None = None, confi
     if connect:
         config.insert_json5("mode", '"client"')
         config.insert_json5("connect/endpoints", json.dumps([connect]))
-        config.insert_json5("connect/timeout_ms", "-1")  # wait for a router that is not up yet
+        timeout_ms = -1 if connect_timeout_s is None else int(connect_timeout_s * 1000)
+        config.insert_json5("connect/timeout_ms", str(timeout_ms))  # wait for a router that is not up yet
     return config
 
 

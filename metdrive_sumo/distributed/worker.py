@@ -22,6 +22,7 @@ from pathlib import Path
 import zenoh
 
 from metdrive_sumo.distributed import keys
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.ledger import Job, agent_from_json, file_sha256, source_sha256
 from metdrive_sumo.agents.registry import default_checkpoint
 from metdrive_sumo.evaluation.pool import STOP_GRACE_S, start_job_process
@@ -30,7 +31,7 @@ IDLE_POLL_S = 0.5
 DEFAULT_SPOOL = Path.home() / ".cache" / "metdrive-sumo" / "worker-spool"
 
 
-class WorkerRefused(ValueError):
+class WorkerRefused(UserError):
     """This worker's checkpoint or code is not the run's."""
 
 
