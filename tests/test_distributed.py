@@ -114,7 +114,7 @@ def test_a_sigkilled_process_liveliness_token_vanishes_for_a_subscriber():
 
 
 def test_three_workers_one_sigkilled_mid_route_give_one_record_per_job(tmp_path):
-    suite(tmp_path, (1, 2, 3, 4))
+    suite(tmp_path, (1, 2, 3, 4), length_m=300.0)
     coord = coordinator(tmp_path, 17511)
     workers = [worker(tmp_path, 17511, name) for name in "abc"]
     try:
@@ -122,15 +122,13 @@ def test_three_workers_one_sigkilled_mid_route_give_one_record_per_job(tmp_path)
         wait_for(lambda: claimed_by(tmp_path, victim))
         time.sleep(2.0)  # mid-route (or still loading: the job is lost either way)
         victim_job = claimed_by(tmp_path, victim)[-1]["job"]
-        watch = finish(start(tmp_path, "watch", "--connect", "tcp/127.0.0.1:17511", "--once"), 120)
         os.killpg(victim.pid, signal.SIGKILL)
+        watch = finish(start(tmp_path, "watch", "--connect", "tcp/127.0.0.1:17511", "--once"), 120)
         code, out = finish(coord)
         assert code == 0, out
         results = one_record_per_job(tmp_path, 4)
         failures = [e for e in entries(tmp_path) if e["kind"] == "infra_failure"]
-        if victim_job not in {e["job"] for e in results if e["attempt"] in
-                              {c["attempt"] for c in claimed_by(tmp_path, victim)}}:
-            assert [(e["job"], "liveliness" in e["reason"]) for e in failures] == [(victim_job, True)]
+        assert [(e["job"], "liveliness" in e["reason"]) for e in failures] == [(victim_job, True)]
         assert watch[0] == 0 and "workers" in watch[1], watch[1]
         for other in workers[1:]:
             assert finish(other, 60)[0] == 0

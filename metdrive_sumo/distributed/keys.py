@@ -48,8 +48,10 @@ def run_id(manifest: dict) -> str:
 
 
 def key(run: str, *chunks: str) -> str:
-    """``metdrive/<run>/<chunks...>``, with characters zenoh reserves (``* $ # ?``, spaces) replaced."""
-    return "/".join([PREFIX, run, *(_UNSAFE.sub("_", chunk).strip("/") for chunk in chunks)])
+    """``metdrive/<run>/<chunks...>``; in a chunk other than the wildcards ``*`` and ``**``, characters
+    zenoh reserves (``* $ # ?``, spaces) are replaced."""
+    return "/".join([PREFIX, run, *(chunk if chunk in ("*", "**") else _UNSAFE.sub("_", chunk).strip("/")
+                                    for chunk in chunks)])
 
 
 def run_of(key_expr: object) -> str:
