@@ -41,14 +41,19 @@ def _check(table: dict, allowed: dict, where: str) -> None:
             raise ScenarioError(f"{where}.{key}: wrong type {type(value).__name__}")
 
 
+def read_toml(path: str | Path, error: type[Exception], kind: str) -> dict:
+    """A TOML file's contents; a missing or malformed file raises `error` naming it as `kind`."""
+    try:
+        return tomllib.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError as cause:
+        raise error(f"{kind} file not found: {path}") from cause
+    except tomllib.TOMLDecodeError as cause:
+        raise error(f"{path}: malformed TOML ({cause})") from cause
+
+
 def load_scenario(path: Path) -> list[RouteJob]:
     """The route jobs of a scenario file."""
-    try:
-        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError as error:
-        raise ScenarioError(f"scenario file not found: {path}") from error
-    except tomllib.TOMLDecodeError as error:
-        raise ScenarioError(f"{path}: malformed TOML ({error})") from error
+    data = read_toml(path, ScenarioError, "scenario")
     _check(data, _TOP_KEYS, str(path))
     default_traffic = data.get("traffic", "dense")
     routes = data.get("route", [])

@@ -12,7 +12,6 @@ approach edge, at least ``MIN_APPROACH_M`` long, and the edge after the junction
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass, fields
 from pathlib import Path
 
@@ -21,6 +20,7 @@ import sumolib
 
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+from metdrive_sumo.evaluation.scenario import read_toml
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.studies.encounters import Encounter, EncounterLog
 from metdrive_sumo.studies.staging import LightStage, StageSpec
@@ -123,12 +123,7 @@ def _family_jobs(family: dict, where: str, nets: dict[str, sumolib.net.Net]) -> 
 
 def study_jobs(path: str | Path) -> list[StudyJob]:
     """Every job of a study file, numbered in file order."""
-    try:
-        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError as error:
-        raise StudyError(f"study file not found: {path}") from error
-    except tomllib.TOMLDecodeError as error:
-        raise StudyError(f"{path}: malformed TOML ({error})") from error
+    data = read_toml(path, StudyError, "study")
     families = data.get("family", [])
     if not families:
         raise StudyError(f"{path}: no [[family]] entries")
