@@ -15,22 +15,22 @@ from typing import TYPE_CHECKING, Sequence
 
 from rich.table import Table
 
+from metdrive_sumo.ablations.command import add_ablations_parser
 from metdrive_sumo.cli_options import (CliParser, HelpFormatter, UsageError, add_agent_options, add_command,
-                                       add_recipe_options, add_route_set_options, add_traffic_options, agent_spec,
-                                       positive_float, positive_int, train_recipe)
+                                       add_route_set_options, add_traffic_options, agent_spec,
+                                       positive_float)
 from metdrive_sumo.console import make_console
 from metdrive_sumo.data.live import DEFAULT_PORT as LIVE_PORT
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS
-from metdrive_sumo.training.recipe import TrainRecipe
+from metdrive_sumo.training.commands import add_collect_parser, add_pipeline_parser, add_train_parser
 
 if TYPE_CHECKING:
     from metdrive_sumo.data.live import LiveServer
     from metdrive_sumo.data.recorder import Recorder
 
 console = make_console()
-DAGGER_SEED_STRIDE = 1000  # pipeline DAgger round r collects its routes from seed + r * this
 
 
 def _add_run_parser(commands: argparse._SubParsersAction) -> None:
@@ -123,56 +123,6 @@ def _add_watch_parser(commands: argparse._SubParsersAction) -> None:
     _add_zenoh_options(watch)
 
 
-def _add_collect_parser(commands: argparse._SubParsersAction) -> None:
-    collect = add_command(commands, "collect", "record expert episodes over many routes: the training dataset",
-                       _collect)
-    collect.add_argument("--nets", nargs="+", metavar="NET", required=True, help="random routes on these nets")
-    add_route_set_options(collect, "routes per net")
-    collect.add_argument("--out", type=Path, required=True, help="folder of the recorded episodes")
-    collect.add_argument("--preset", choices=SENSOR_PRESETS, default="lite", help="sensor rig")
-    collect.add_argument("--perturb", action="store_true",
-                         help="inject seeded steering bursts (DART-style recovery data; bursts are flagged)")
-    collect.add_argument("--learner", type=Path, metavar="PT",
-                         help="DAgger: this checkpoint drives stretches and the expert takes over; "
-                              "the expert's recoveries are the labels (default: the expert drives alone)")
-
-
-def _add_train_parser(commands: argparse._SubParsersAction) -> None:
-    train = add_command(commands, "train", "train METDrive (or a baseline/ablation) on recorded episodes", _train)
-    train.add_argument("--data", type=Path, required=True, help="folder of episodes from `collect`")
-    train.add_argument("--out", type=Path, required=True, help="checkpoints, CSV log and loss curve")
-    train.add_argument("--seed", type=int, default=TrainRecipe.seed,
-                       help="seed of the initial weights, the validation split and the sample order")
-    train.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
-    train.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
-    train.add_argument("--init", dest="init_from", type=str, default=TrainRecipe.init_from, metavar="PT",
-                       help="start from these weights (fine-tune; default: fresh weights)")
-    add_recipe_options(train)
-
-
-def _add_pipeline_parser(commands: argparse._SubParsersAction) -> None:
-    pipeline = add_command(commands, "pipeline", "collect + train + install: an empty folder to a checkpoint "
-                        "(the shipped chain by default)", _pipeline)
-    pipeline.add_argument("--out", type=Path, required=True, help="episodes in OUT/episodes, training in OUT/MODEL")
-    pipeline.add_argument("--nets", nargs="+", metavar="NET",
-                          help="collect on these nets (default: the training towns)")
-    pipeline.add_argument("--routes", type=int, default=4, help="perturbed expert routes per net")
-    add_traffic_options(pipeline)
-    pipeline.add_argument("--seed", type=int, default=TrainRecipe.seed,
-                          help="seed of the first collection's routes and of training; DAgger round r collects "
-                               f"from seed S + {DAGGER_SEED_STRIDE} r")
-    pipeline.add_argument("--workers", type=positive_int, default=2, help="collect processes")
-    pipeline.add_argument("--threads", type=int, default=None, help="torch threads (default: all cores)")
-    add_recipe_options(pipeline)
-    pipeline.add_argument("--dagger-rounds", type=int, default=1,
-                          help="rounds of learner-driven collection and fine-tuning after the first training "
-                               "(default 1: the shipped recipe)")
-    pipeline.add_argument("--dagger-epochs", type=int, default=1, help="fine-tuning epochs per DAgger round")
-    pipeline.add_argument("--dagger-lr", type=positive_float, default=5e-4, help="fine-tuning peak learning rate")
-    pipeline.add_argument("--install", type=Path, metavar="PT",
-                          help="copy the best checkpoint here (default: leave it in OUT)")
-
-
 def _add_render_parser(commands: argparse._SubParsersAction) -> None:
     render = add_command(commands, "render", "render a recorded episode to an mp4 video", _render)
     render.add_argument("recording", type=Path, metavar="REC.mcap", help="the recording")
@@ -190,8 +140,8 @@ def _add_nets_parser(commands: argparse._SubParsersAction) -> None:
 
 
 SUBCOMMAND_PARSERS = (_add_run_parser, _add_eval_parser, _add_report_parser, _add_coordinator_parser,
-                      _add_worker_parser, _add_watch_parser, _add_collect_parser, _add_train_parser,
-                      _add_pipeline_parser, _add_render_parser, _add_nets_parser)  # one function per subcommand, in --help order
+                      _add_worker_parser, _add_watch_parser, add_collect_parser, add_train_parser,
+                      add_pipeline_parser, add_ablations_parser, _add_render_parser, _add_nets_parser)  # one function per subcommand, in --help order
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -277,7 +227,7 @@ def _recorder(args: argparse.Namespace, agent: object, live: LiveServer | None) 
 def build_parser_for(name: str) -> argparse.ArgumentParser:
     """The parser of one subcommand (to share its options)."""
     commands = CliParser(prog="metdrive-sumo").add_subparsers(parser_class=CliParser)
-    next(add for add in SUBCOMMAND_PARSERS if add.__name__ == f"_add_{name}_parser")(commands)
+    next(add for add in SUBCOMMAND_PARSERS if add.__name__.lstrip("_") == f"add_{name}_parser")(commands)
     return commands.choices[name]
 
 
@@ -369,61 +319,6 @@ def _watch(args: argparse.Namespace) -> None:
                 time.sleep(0.1)
 
 
-def _collect(args: argparse.Namespace) -> None:
-    _collect_episodes(nets=args.nets, routes=args.routes, route_length_m=args.route_length, traffic=args.traffic,
-                      seed=args.seed, workers=args.workers, out=args.out, preset=args.preset, perturb=args.perturb,
-                      learner=args.learner)
-
-
-def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float, traffic: str, seed: int,
-                      workers: int, out: Path, preset: str, perturb: bool, learner: Path | None) -> None:
-    """`collect`: record the expert (perturbed, or taking turns with ``learner``) on seeded random routes."""
-    import time
-
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-    from metdrive_sumo.data.collect import CollectedEpisode, PerturbationConfig, TakeoverConfig, collect
-    from metdrive_sumo.evaluation.runner import RouteJob
-    from metdrive_sumo.evaluation.suite import random_route_jobs
-    from metdrive_sumo.world.towns import resolve_net
-
-    if routes < 1:
-        raise UsageError(f"collect needs --routes >= 1, got {routes}")
-    for net in nets:
-        resolve_net(net)  # an unknown or broken net fails before any worker starts
-    takeover = None
-    if learner:
-        from metdrive_sumo.model.checkpoint import load_checkpoint
-
-        load_checkpoint(learner)  # a missing or corrupt checkpoint fails before any worker starts
-        takeover = TakeoverConfig(str(learner))
-    jobs = random_route_jobs(nets, routes, route_length_m, traffic, seed)
-    driver = f"{'perturbed ' if perturb else ''}expert" + (f" taking turns with {learner}" if takeover else "")
-    console.print(f"{len(jobs)} episodes, {preset} sensors, {traffic} traffic, "
-                  f"{driver}, {workers} workers -> {out}")
-    started_s, totals = time.perf_counter(), {"sim_s": 0.0, "frames": 0, "perturbed": 0}
-    progress = Progress(TextColumn("[bold]collect"), BarColumn(), MofNCompleteColumn(),
-                        TextColumn("{task.fields[status]}"), TimeElapsedColumn(), console=console)
-
-    def on_episode(job: RouteJob, episode: CollectedEpisode) -> None:
-        totals["sim_s"] += episode.sim_s
-        totals["frames"] += episode.frames
-        totals["perturbed"] += episode.perturbed_frames
-        progress.console.print(f"{episode.path.name}: {episode.status}, {episode.frames} frames, "
-                               f"{episode.sim_s:.0f} s simulated")
-        progress.update(task, advance=1, status=f"{totals['sim_s']:.0f} s simulated")
-
-    with progress:
-        task = progress.add_task("collect", total=len(jobs), status="")
-        collect(jobs, out, preset=preset, perturbation=PerturbationConfig() if perturb else None, workers=workers,
-                on_episode=on_episode, takeover=takeover)
-    wall_s = time.perf_counter() - started_s
-    console.print(f"{len(jobs)} episodes, {totals['frames']} frames ({totals['perturbed']} perturbed), "
-                  f"{totals['sim_s']:.0f} s simulated in {wall_s:.0f} s wall "
-                  f"({totals['sim_s'] / wall_s:.1f}x real time)")
-    console.print(f"episodes: {out}")
-
-
 def _render(args: argparse.Namespace) -> None:
     from metdrive_sumo.data.video import render
 
@@ -444,51 +339,6 @@ def _nets(args: argparse.Namespace) -> None:
                       str(info.traffic_lights), str(info.crossings), f"{info.lane_km:.1f}",
                       str(info.max_driving_lanes))
     console.print(table)
-
-
-def _train(args: argparse.Namespace) -> None:
-    _train_recipe(args.data, args.out, train_recipe(args), resume=args.resume, threads=args.threads)
-
-
-def _train_recipe(data: Path, out: Path, recipe: TrainRecipe, *, resume: bool = False,
-                  threads: int | None = None) -> Path:
-    """`train`: ``recipe`` on the episodes in ``data``; the path of the best checkpoint."""
-    from metdrive_sumo.training.train import train_folder
-
-    result = train_folder(data, out, recipe, resume=resume, threads=threads)
-    last = result.history[-1] if result.history else {}
-    console.print(f"best checkpoint: {result.best_path}  (last epoch: "
-                  + ", ".join(f"{k} {v:.4g}" for k, v in last.items() if isinstance(v, float)) + ")")
-    return result.best_path
-
-
-def _pipeline(args: argparse.Namespace) -> None:
-    """The lite recipe end to end: `collect` perturbed expert episodes on the training towns, `train`, then
-    DAgger rounds (`collect --learner` with the best checkpoint so far, fine-tune on every episode with
-    `train --init`), then install the last best checkpoint."""
-    from metdrive_sumo.atomic import copy_atomic
-    from metdrive_sumo.data.collect import TRAINING_TOWNS
-
-    if args.dagger_rounds < 0 or args.dagger_epochs < 1:
-        raise UsageError("pipeline needs --dagger-rounds >= 0 and --dagger-epochs >= 1")
-    recipe = train_recipe(args)
-    episodes = args.out / "episodes"
-
-    def collect_into_episodes(seed: int, learner: Path | None) -> None:
-        _collect_episodes(nets=args.nets or list(TRAINING_TOWNS), routes=args.routes,
-                          route_length_m=args.route_length, traffic=args.traffic, seed=seed, workers=args.workers,
-                          out=episodes, preset=recipe.preset, perturb=learner is None, learner=learner)
-
-    collect_into_episodes(args.seed, None)
-    best = _train_recipe(episodes, args.out / recipe.variant, recipe, threads=args.threads)
-    for round_number in range(1, args.dagger_rounds + 1):
-        collect_into_episodes(args.seed + DAGGER_SEED_STRIDE * round_number, best)
-        fine_tuning = recipe.replace(epochs=args.dagger_epochs, lr=args.dagger_lr, init_from=str(best))
-        best = _train_recipe(episodes, args.out / f"{recipe.variant}-dagger{round_number}", fine_tuning,
-                             threads=args.threads)
-    if args.install:
-        copy_atomic(best, args.install)
-        console.print(f"installed: {args.install}")
 
 
 def _names_a_user_path(error: OSError, args: argparse.Namespace | None) -> bool:

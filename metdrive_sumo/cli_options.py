@@ -90,15 +90,17 @@ def add_route_set_options(parser: argparse.ArgumentParser, routes_help: str, rou
     parser.add_argument("--workers", type=positive_int, default=2, help="parallel simulation processes")
 
 
-def add_recipe_options(parser: argparse.ArgumentParser) -> None:
-    """The options of training.recipe.TrainRecipe (`train`, `pipeline`), each defaulting to its field."""
+def add_recipe_options(parser: argparse.ArgumentParser, with_model: bool = True) -> None:
+    """The options of training.recipe.TrainRecipe (`train`, `pipeline`), each defaulting to its field;
+    without `--model` where the command chooses the variants itself (`ablations`)."""
     group = parser.add_argument_group("training recipe (defaults: the shipped chain's, training.recipe.TrainRecipe)")
 
     def option(flag: str, field: str, help_text: str, **kwargs: object) -> None:
         group.add_argument(flag, dest=field, default=getattr(TrainRecipe, field), help=help_text, **kwargs)
 
     option("--preset", "preset", "model size (model.presets); the episodes' sensor rig must fit it", choices=PRESETS)
-    option("--model", "variant", "METDrive, a baseline or an ablation", choices=VARIANTS)
+    if with_model:
+        option("--model", "variant", "METDrive, a baseline or an ablation", choices=VARIANTS)
     option("--epochs", "epochs", "passes over the training samples", type=int)
     option("--batch-size", "batch_size", "samples per optimizer step", type=int)
     option("--lr", "lr", "peak learning rate (AdamW; linear warm-up, then cosine)", type=positive_float)
