@@ -14,7 +14,7 @@ from metdrive_sumo.errors import UserError
 from metdrive_sumo.model.config import VARIANTS
 from metdrive_sumo.model.presets import PRESETS
 from metdrive_sumo.training.recipe import TrainRecipe
-from metdrive_sumo.world.route import TARGET_RULES
+from metdrive_sumo.world.route import ROUTE_LENGTH_FACTOR, TARGET_RULES
 from metdrive_sumo.world.traffic import DENSITIES
 
 
@@ -77,7 +77,9 @@ def agent_spec(args: argparse.Namespace) -> AgentSpec:
 
 def add_traffic_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--route-length", type=positive_float, default=1000.0, metavar="M",
-                        help="length of each random route in metres")
+                        help="length of each random route in metres: a route is L to "
+                             f"{ROUTE_LENGTH_FACTOR:g} L long and drives no edge twice; on a net without one, "
+                             "the error names the lengths its routes have")
     parser.add_argument("--traffic", choices=DENSITIES, default="dense",
                         help="vehicles and pedestrians per lane-km of the town (world.traffic)")
 

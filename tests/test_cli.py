@@ -95,7 +95,9 @@ def test_every_option_states_its_default_and_meaning(cli, tmp_path: Path) -> Non
     assert not undocumented
     run_help = " ".join(cli("run", "--help", cwd=tmp_path).stdout.split())
     for shown in ("--seed SEED seed of the route, the traffic and the agent (default: 0)",
-                  "--route-length M length of each random route in metres (default: 1000.0)",
+                  "--route-length M length of each random route in metres: a route is L to 1.6 L long and "
+                  "drives no edge twice; on a net without one, the error names the lengths its routes have "
+                  "(default: 1000.0)",
                   "(world.traffic) (default: dense)"):
         assert shown in run_help
 

@@ -251,3 +251,20 @@ def test_route_lane_ids(nets: dict[str, sumolib.net.Net]) -> None:
     assert not {lane.getID() for lane in net.getEdge("B1B0").getLanes()} & lanes  # the opposite direction
     assert not any(lane.startswith(":C1_") for lane in lanes)  # a junction the route does not reach
     assert set(route.lane_ids) <= lanes
+
+
+def test_a_net_too_small_for_the_length_names_the_lengths_its_routes_have(tmp_path: Path, bad_input) -> None:
+    path = tmp_path / "one_junction.net.xml"  # one light, four 60 m arms: every route is 115-120 m
+    subprocess.run([BIN / "netgenerate", "--grid", "--grid.x-number", "1", "--grid.y-number", "1",
+                    "--grid.attach-length", "60", "--tls.guess", "true", "--no-turnarounds", "true", "-o", str(path)],
+                   check=True, capture_output=True)
+    net = _read(path)
+    with pytest.raises(RouteError, match="no car route of 300 to 480 m in this net: its car routes found are "
+                                         "115 to 120 m long"):
+        random_route(net, 300.0, np.random.default_rng(0))
+    with pytest.raises(RouteError, match="its car routes found are 115 to 120 m long"):
+        random_route(net, 50.0, np.random.default_rng(0))  # too short for it, too
+    routes = [random_route(net, 118.0, np.random.default_rng(seed)) for seed in range(4)]  # only the 120 m ones fit
+    assert all(118.0 <= route.length_m <= 121.0 and len(route.edges) == 2 for route in routes)
+    bad_input("run", "--net", str(path), "--route-length", "300", "--agent", "expert", cwd=tmp_path,
+              message="no car route of 300 to 480 m in this net: its car routes found are 115 to 120 m long")

@@ -166,9 +166,17 @@ def route_through(net: Net, edges: Sequence[str], start_pos_m: float | None = No
     return _build_route(net, path, start_pos_m)
 
 
-def random_route(net: Net, length_m: float, rng: np.random.Generator, max_length_factor: float = 1.6,
-                 attempts: int = 20) -> Route:
-    """A random car route of ``length_m`` to ``max_length_factor * length_m``, no edge driven twice."""
+ROUTE_LENGTH_FACTOR = 1.6  # a random route of L metres is L to 1.6 L long
+PATH_SEARCH_STEPS = 20_000  # edges a small net's exhaustive search expands at most
+
+
+def random_route(net: Net, length_m: float, rng: np.random.Generator,
+                 max_length_factor: float = ROUTE_LENGTH_FACTOR, attempts: int = 20) -> Route:
+    """A random car route of ``length_m`` to ``max_length_factor * length_m``, no edge driven twice.
+
+    Random shortest-path legs are tried first; if they find nothing (a small or odd net), every
+    route the net has is searched (up to ``PATH_SEARCH_STEPS``) and one in the window is drawn, or
+    the error names the lengths the net's routes have."""
     if not length_m > 0 or max_length_factor < 1:
         raise RouteError(f"route length must be > 0 and max_length_factor >= 1, got {length_m}, {max_length_factor}")
     max_length_m = length_m * max_length_factor
@@ -180,7 +188,48 @@ def random_route(net: Net, length_m: float, rng: np.random.Generator, max_length
             route = _build_route(net, path, None)
             if length_m <= route.length_m <= max_length_m:
                 return route
-    raise RouteError(f"no car route of {length_m:.0f} to {max_length_m:.0f} m found in this net")
+    fitting, shortest, longest = _search_paths(net, starts, length_m, max_length_m)
+    routes = [route for route in (_build_route(net, path, None) for path in fitting)
+              if length_m <= route.length_m <= max_length_m]
+    if routes:
+        return routes[rng.integers(len(routes))]
+    found = "it has no car route" if longest is None else (
+        f"its car routes found are {_build_route(net, shortest, None).length_m:.0f} to "
+        f"{_build_route(net, longest, None).length_m:.0f} m long")
+    raise RouteError(f"no car route of {length_m:.0f} to {max_length_m:.0f} m in this net: {found}")
+
+
+def _search_paths(net: Net, starts: list[Edge], length_m: float, max_length_m: float,
+                  keep: int = 100) -> tuple[list[list[Edge]], list[Edge] | None, list[Edge] | None]:
+    """Depth-first over the routes of two or more edges (no edge twice, none extended past the
+    window): up to ``keep`` that end in the window, and the shortest and the longest found, in at
+    most ``PATH_SEARCH_STEPS`` expansions."""
+    steps: dict[Edge, list[tuple[Edge, float]]] = {}
+    fitting: list[list[Edge]] = []
+    shortest: tuple[float, list[Edge]] | None = None
+    longest: tuple[float, list[Edge]] | None = None
+    budget = PATH_SEARCH_STEPS
+    stack = [([start], _edge_length_m(start)) for start in reversed(starts)]
+    while stack and budget > 0:
+        path, total_m = stack.pop()
+        budget -= 1
+        if len(path) > 1:
+            if shortest is None or total_m < shortest[0]:
+                shortest = (total_m, path)
+            if longest is None or total_m > longest[0]:
+                longest = (total_m, path)
+            if length_m <= total_m <= max_length_m and len(fitting) < keep:
+                fitting.append(path)
+        if total_m > max_length_m:
+            continue
+        if path[-1] not in steps:
+            steps[path[-1]] = sorted(((to_edge, _step_cost_m(net, conns, to_edge))
+                                      for to_edge, conns in _successors(path[-1]).items()),
+                                     key=lambda step: step[0].getID(), reverse=True)
+        for to_edge, cost_m in steps[path[-1]]:
+            if to_edge not in path:
+                stack.append((path + [to_edge], total_m + cost_m))
+    return fitting, shortest and shortest[1], longest and longest[1]
 
 
 def _random_path(net: Net, start: Edge, length_m: float, max_length_m: float,
