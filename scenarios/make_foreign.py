@@ -16,6 +16,7 @@ import numpy as np
 
 from metdrive_sumo.atomic import write_text_atomic
 from metdrive_sumo.evaluation.longest6 import signalized_junctions, suite_stats
+from metdrive_sumo.evaluation.route_xml import leaderboard_route_id
 from metdrive_sumo.world.route import RouteError, random_route
 from metdrive_sumo.world.sumo import read_net
 from metdrive_sumo.world.towns import resolve_net
@@ -68,14 +69,16 @@ def suite_toml(seed: int, command: str) -> tuple[str, list[float]]:
     ]
     lengths, k = [], 0
     for name, length_m in NETS.items():
-        for index, (route_seed, edges, route_m, lights) in enumerate(net_routes(name, length_m, seed)):
+        for route_seed, edges, route_m, lights in net_routes(name, length_m, seed):
             held = ", held out" if name in HELD_OUT else ""
             lines += ["", f"# {route_m:.0f} m, {lights} signalized junctions, route seed {route_seed}{held}",
-                      "[[route]]", f'id = "{name}-{index}"', f'net = "{net_path(name)}"',
+                      "[[route]]", f'id = "{name}-{k:02d}"', f'net = "{net_path(name)}"',
                       f"seed = {TRAFFIC_SEED_BASE + k}", f"length_m = {route_m}",
                       "edges = [" + ", ".join(f'"{edge}"' for edge in edges) + "]"]
             lengths.append(route_m)
             k += 1
+    ids = [leaderboard_route_id(line[6:-1]) for line in lines if line.startswith("id = ")]
+    assert len(set(ids)) == len(ids), "route ids must differ in their digits (leaderboard route files)"
     return "\n".join(lines) + "\n", lengths
 
 
