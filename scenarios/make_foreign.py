@@ -67,9 +67,11 @@ def suite_toml(seed: int, command: str) -> tuple[str, list[float]]:
         'name = "foreign"',
         'traffic = "dense"',
     ]
+    drawn = {name: net_routes(name, length_m, seed) for name, length_m in NETS.items()}
     lengths, k = [], 0
-    for name, length_m in NETS.items():
-        for route_seed, edges, route_m, lights in net_routes(name, length_m, seed):
+    for index in range(ROUTES_PER_NET):  # round robin: a part of the suite covers every net
+        for name, routes in drawn.items():
+            route_seed, edges, route_m, lights = routes[index]
             held = ", held out" if name in HELD_OUT else ""
             lines += ["", f"# {route_m:.0f} m, {lights} signalized junctions, route seed {route_seed}{held}",
                       "[[route]]", f'id = "{name}-{k:02d}"', f'net = "{net_path(name)}"',

@@ -27,6 +27,6 @@ def test_every_foreign_net_has_a_source_and_licence_and_five_routes_that_plan(mo
     per_net = Counter(Path(job.net).name for job in jobs)
     assert sorted(per_net) == nets and min(per_net.values()) >= 5
     assert len({job.seed for job in jobs}) == len({leaderboard_route_id(job.route_id) for job in jobs}) == len(jobs)
-    for job in jobs[::5]:  # the first route of each net: its frozen edges still form a route of its length
+    for job in jobs[:len(per_net)]:  # the first route of each net: its frozen edges still form a route of its length
         route = route_through(read_net(resolve_net(job.net)), list(job.edges))
         assert abs(route.length_m - job.route_length_m) < 1.0, job.route_id
