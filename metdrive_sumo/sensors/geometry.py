@@ -31,6 +31,9 @@ HEAD_SPACING_M = 0.7  # lateral spacing of the heads of one approach (one per la
 POLE_OFFSET_M = 1.5  # pole distance outside the carriageway's right edge: on the sidewalk, clear of turning cars
 POLE_AHEAD_M = 1.5  # pole distance past the stop line: in view of a car waiting there, clear of turning paths
 POLE_SIZE_M = 0.3
+POLE_CLEARANCE_M = 0.5  # a pole stands this far outside every driving lane (imported nets turn tight corners) ...
+POLE_BACK_STEP_M = 1.5  # ... moved back along its approach in these steps until it does
+POLE_BACK_STEPS = 6
 ARM_THICKNESS_M = 0.12
 HOUSING_SIZE_M = (0.3, 0.5, 1.2)  # depth, width, height of a traffic-light head
 HEAD_SETBACK_M = 0.3  # heads hang this far in front of their pole, towards the approaching traffic
@@ -317,6 +320,7 @@ def _build(net: sumolib.net.Net) -> TownGeometry:
 
     heads: list[HeadRow] = []
     poles: list[np.ndarray] = []
+    segments = _driving_segments(net)
     for edge in net.getEdges():
         function = edge.getFunction()
         for lane in edge.getLanes():
@@ -336,7 +340,7 @@ def _build(net: sumolib.net.Net) -> TownGeometry:
         if function == "" and drive:
             _add_markings(edge, drive, add)
             if edge.getToNode().getType() in ("traffic_light", "traffic_light_right_on_red"):
-                _add_signals(drive, add, heads, poles)
+                _add_signals(drive, add, heads, poles, segments)
     junctions = [(node.getID(), np.array([point[:2] for point in node.getShape()], dtype=np.float64))
                  for node in net.getNodes() if node.getType() != "internal" and len(node.getShape()) >= 3]
     xy, facing, tls_ids, links, lane_ids, pole_index = zip(*heads) if heads else ((),) * 6
@@ -383,8 +387,9 @@ def _add_markings(edge: sumolib.net.edge.Edge, drive: list[sumolib.net.lane.Lane
 
 
 def _add_signals(drive: list[sumolib.net.lane.Lane], add: AddPolygons, heads: list[HeadRow],
-                 poles: list[np.ndarray]) -> None:
-    """Stop lines and light heads of an edge entering a signalized junction; one pole on its right."""
+                 poles: list[np.ndarray], segments: np.ndarray) -> None:
+    """Stop lines and light heads of an edge entering a signalized junction; one pole on its right,
+    clear of the driving lanes' ``segments`` (see `_clear_pole`)."""
     pole = None
     for k, lane in enumerate(drive):
         shape = np.asarray(lane.getShape(), dtype=np.float64)
@@ -402,4 +407,33 @@ def _add_signals(drive: list[sumolib.net.lane.Lane], add: AddPolygons, heads: li
         facing = float(np.arctan2(-direction[1], -direction[0]))
         heads.append((head_xy, facing, shown[0], shown[1], lane.getID(), len(poles)))
     if heads and heads[-1][5] == len(poles):
-        poles.append(pole)
+        poles.append(_clear_pole(pole, direction, segments))
+
+
+def _driving_segments(net: sumolib.net.Net) -> np.ndarray:
+    """(S, 5) every segment of every driving lane, junction-internal ones too: x0, y0, x1, y1, half width."""
+    rows = [np.column_stack([shape[:-1], shape[1:], np.full(len(shape) - 1, lane.getWidth() / 2)])
+            for edge in net.getEdges() for lane in edge.getLanes()
+            if _is_driving(lane) and len(shape := np.asarray(lane.getShape(), dtype=np.float64)[:, :2]) >= 2]
+    return np.concatenate(rows) if rows else np.zeros((0, 5))
+
+
+def _clearance_m(point: np.ndarray, segments: np.ndarray) -> float:
+    """How far ``point`` lies outside the nearest driving lane (negative: inside one)."""
+    a, b, half = segments[:, :2], segments[:, 2:4], segments[:, 4]
+    ab = b - a
+    t = np.clip(np.sum((point - a) * ab, axis=1) / np.maximum(np.sum(ab * ab, axis=1), 1e-12), 0.0, 1.0)
+    distance = np.linalg.norm(a + ab * t[:, None] - point, axis=1) - half
+    return float(distance.min()) if len(distance) else np.inf
+
+
+def _clear_pole(pole: np.ndarray, direction: np.ndarray, segments: np.ndarray) -> np.ndarray:
+    """The pole moved back along its approach, ``POLE_BACK_STEP_M`` at a time, until it stands
+    ``POLE_CLEARANCE_M`` outside every driving lane (on a net whose corners have no sidewalk a right
+    turn sweeps over its place past the stop line); where no step is clear, the first place."""
+    near = segments[np.min(np.abs(segments[:, :4] - np.tile(pole, 2)), axis=1) < 40.0]
+    for step in range(POLE_BACK_STEPS + 1):
+        candidate = pole - direction * (POLE_BACK_STEP_M * step)
+        if _clearance_m(candidate, near) >= POLE_SIZE_M / 2 + POLE_CLEARANCE_M:
+            return candidate
+    return pole

@@ -1,0 +1,38 @@
+"""The expert on nets the project did not author: each behaviour a foreign net broke, on a small net that reproduces it."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from metdrive_sumo.agents.expert import ExpertAgent
+from metdrive_sumo.evaluation.runner import RouteJob, run_route
+from metdrive_sumo.sensors.geometry import POLE_CLEARANCE_M, POLE_SIZE_M, TownGeometry, _clearance_m, _driving_segments
+from metdrive_sumo.world.sumo import read_net
+
+BIN = Path(sys.executable).parent
+
+
+@pytest.fixture(scope="module")
+def tight_corners(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A 2 x 2 grid of lights with 1 m corner radii and no sidewalks (as sumo-rl's grids): a right
+    turn sweeps over the place past the stop line where a pole would stand."""
+    path = tmp_path_factory.mktemp("nets") / "tight.net.xml"
+    subprocess.run([BIN / "netgenerate", "--grid", "--grid.number", "2", "--grid.length", "100",
+                    "--grid.attach-length", "50", "-L", "2", "--tls.guess", "true", "--no-turnarounds", "true",
+                    "--default.junctions.radius", "1", "-o", str(path)], check=True, capture_output=True)
+    return path
+
+
+def test_light_poles_stand_clear_of_tight_right_turns(tight_corners: Path) -> None:
+    net = read_net(tight_corners)
+    segments = _driving_segments(net)
+    poles = TownGeometry.from_sumolib(net).heads.pole_xy_m
+    assert len(poles) == 16
+    assert min(_clearance_m(pole, segments) for pole in poles) >= POLE_SIZE_M / 2 + POLE_CLEARANCE_M
+    job = RouteJob(net=str(tight_corners), edges=("left1A1", "A1A0", "A0bottom0"), traffic="empty")
+    record = run_route(job, ExpertAgent())  # two right turns at lights: it hit both poles before
+    assert record.status == "Completed" and not record.infractions["collisions_layout"]
