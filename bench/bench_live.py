@@ -30,6 +30,7 @@ import numpy as np
 from foxglove.messages import CompressedImage
 
 from metdrive_sumo.agents.expert import ExpertAgent
+from metdrive_sumo.data.episode import CAMERA
 from metdrive_sumo.data.live import LiveServer
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
@@ -92,7 +93,7 @@ def burst(messages: int, viewer_mode: str | None) -> str:
         started_s = time.perf_counter()
         for i in range(messages):
             call_s = time.perf_counter()
-            server.channels._camera.log(CompressedImage(data=payload, format="jpeg"), log_time=i)
+            server.channels.log_encoded(CAMERA, CompressedImage(data=payload, format="jpeg").encode(), i)
             calls_s[i] = time.perf_counter() - call_s
         total_s = time.perf_counter() - started_s
         release(watcher)

@@ -18,7 +18,7 @@ from rich.table import Table
 from metdrive_sumo.ablations.command import add_ablations_parser
 from metdrive_sumo.cli_options import (CliParser, HelpFormatter, UsageError, add_agent_options, add_command,
                                        add_route_set_options, add_traffic_options, agent_spec,
-                                       positive_float)
+                                       port_number, positive_float)
 from metdrive_sumo.console import make_console
 from metdrive_sumo.data.live import DEFAULT_PORT as LIVE_PORT
 from metdrive_sumo.errors import UserError
@@ -110,6 +110,8 @@ def _add_worker_parser(commands: argparse._SubParsersAction) -> None:
     worker.add_argument("--connect", default="tcp/127.0.0.1:7447", metavar="ENDPOINT", help="the coordinator")
     worker.add_argument("--slots", type=int, default=1, help="jobs at a time (one process each)")
     worker.add_argument("--live-hz", type=positive_float, default=2.0, help="live samples per second and job")
+    worker.add_argument("--frames-hz", type=positive_float, default=2.0,
+                        help="frames per second of a job watched by `watch --foxglove` (none while unwatched)")
     worker.add_argument("--spool", type=Path, default=None,
                         help="results wait here until acknowledged (default ~/.cache/metdrive-sumo/worker-spool)")
     worker.add_argument("--forever", action="store_true", help="after a run is done, wait for the next")
@@ -117,9 +119,16 @@ def _add_worker_parser(commands: argparse._SubParsersAction) -> None:
 
 
 def _add_watch_parser(commands: argparse._SubParsersAction) -> None:
-    watch = add_command(commands, "watch", "a live table of the runs behind a coordinator: workers and jobs", _watch)
+    watch = add_command(commands, "watch", "a live table of the runs behind a coordinator, or a running job in "
+                        "Foxglove", _watch)
     watch.add_argument("--connect", default="tcp/127.0.0.1:7447", metavar="ENDPOINT", help="the coordinator")
     watch.add_argument("--once", action="store_true", help="print one snapshot and exit")
+    watch.add_argument("--foxglove", action="store_true", help="serve a running job's camera, LiDAR and states (the "
+                       "channels of --record) on a loopback Foxglove WebSocket server, following its worker's jobs")
+    chosen = watch.add_mutually_exclusive_group()
+    chosen.add_argument("--job", metavar="JOB_ID", help="this running job, until it ends (default: the first to run)")
+    chosen.add_argument("--worker", metavar="WORKER", help="this worker's jobs, one after another")
+    watch.add_argument("--foxglove-port", type=port_number, default=LIVE_PORT, help="0 picks a free one")
     _add_zenoh_options(watch)
 
 
@@ -287,36 +296,18 @@ def _worker(args: argparse.Namespace) -> None:
     from metdrive_sumo.distributed import keys
     from metdrive_sumo.distributed.worker import DEFAULT_SPOOL, Worker, work_for_runs
 
-    with zenoh.open(keys.zenoh_config(connect=args.connect, config_file=args.zenoh_config)) as session:
+    config = keys.zenoh_config(connect=args.connect, config_file=args.zenoh_config)
+    job_config = str(config)  # the job processes' own sessions, sending frames to watchers
+    with zenoh.open(config) as session:
         worker = Worker(session, args.slots, args.live_hz, args.spool or DEFAULT_SPOOL,
-                        log=lambda line: console.print(line, highlight=False))
+                        log=lambda line: console.print(line, highlight=False), frames=(job_config, args.frames_hz))
         work_for_runs(session, worker, args.forever)
 
 
 def _watch(args: argparse.Namespace) -> None:
-    import time
+    from metdrive_sumo.distributed.bridge import watch
 
-    import zenoh
-    from rich.console import Group
-    from rich.live import Live
-
-    from metdrive_sumo.distributed import keys
-    from metdrive_sumo.distributed.live import snapshot_tables
-
-    config = keys.zenoh_config(connect=args.connect, config_file=args.zenoh_config, connect_timeout_s=10.0)
-    try:
-        session = zenoh.open(config)
-    except zenoh.ZError as error:
-        raise UserError(f"no coordinator reachable at {args.connect} ({error})") from None
-    with session:
-        samples = session.declare_subscriber(keys.key("*", "live", "**"), zenoh.handlers.RingChannel(256))
-        if args.once:
-            console.print(Group(*snapshot_tables(session, 1.5, samples)))
-            return
-        with Live(console=console, auto_refresh=False) as live:
-            while True:
-                live.update(Group(*snapshot_tables(session, 1.0, samples)), refresh=True)
-                time.sleep(0.1)
+    watch(args, console)
 
 
 def _render(args: argparse.Namespace) -> None:

@@ -53,6 +53,13 @@ def positive_int(text: str) -> int:
     return value
 
 
+def port_number(text: str) -> int:
+    value = int(text)
+    if not 0 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"must be a port from 0 to 65535, got {text}")
+    return value
+
+
 def add_agent_options(parser: argparse.ArgumentParser) -> None:
     """Who drives (`run`, `eval` and the bench tools): the options an AgentSpec is made of."""
     parser.add_argument("--agent", default=DEFAULT_AGENT, choices=AGENTS,

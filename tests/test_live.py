@@ -2,19 +2,17 @@
 
 from __future__ import annotations
 
-import asyncio
 import json
 import socket
-import struct
 import subprocess
 import sys
 import time
 from pathlib import Path
 
 import pytest
-import websockets
 from mcap.reader import make_reader
 
+from foxglove_client import receive
 from metdrive_sumo.cli import main
 from metdrive_sumo.data.channels import JSON_SCHEMAS
 from metdrive_sumo.data.episode import CAMERA, EGO, LIDAR, SCENE, TF, WAYPOINTS
@@ -23,35 +21,6 @@ from metdrive_sumo.types import Actors, EgoState, Snapshot
 
 ROUTE = ("--net", "town02", "--seed", "4", "--route-length", "200", "--traffic", "light", "--quiet")
 LAYOUT = Path(__file__).parents[1] / "docs" / "foxglove-layout.json"
-
-
-async def _watch(url: str, wanted: set[str], timeout_s: float) -> tuple[dict[str, dict], dict[str, int]]:
-    """Subscribe to every channel the server advertises; its channels and the messages per topic, once
-    every wanted topic has one (or the episode ended and the server closed)."""
-    channels, counts, topic_of = {}, {}, {}
-    async with websockets.connect(url, subprotocols=["foxglove.sdk.v1"], max_size=None) as ws:
-        assert ws.subprotocol == "foxglove.sdk.v1"
-        deadline = time.monotonic() + timeout_s
-        try:
-            while not wanted <= {t for t, n in counts.items() if n} and time.monotonic() < deadline:
-                message = await asyncio.wait_for(ws.recv(), deadline - time.monotonic())
-                if isinstance(message, str):
-                    op = json.loads(message)
-                    if op["op"] == "advertise":
-                        channels.update({c["topic"]: c for c in op["channels"]})
-                        topic_of.update({c["id"]: c["topic"] for c in op["channels"]})
-                        await _subscribe(ws, [c["id"] for c in op["channels"]])
-                    assert op["op"] != "status", op  # e.g. a subscription to a channel not yet registered
-                elif message[0] == 1:  # message data: opcode, subscription id (u32), log time (u64), payload
-                    subscription, _ = struct.unpack_from("<IQ", message, 1)
-                    counts[topic_of[subscription]] = counts.get(topic_of[subscription], 0) + 1
-        except websockets.ConnectionClosed:
-            pass
-    return channels, counts
-
-
-async def _subscribe(ws: websockets.ClientConnection, channel_ids: list[int]) -> None:
-    await ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": i, "channelId": i} for i in channel_ids]}))
 
 
 def run_live(cwd: Path, *args: str, wanted: set[str]) -> tuple[subprocess.CompletedProcess, dict, dict]:
@@ -63,7 +32,7 @@ def run_live(cwd: Path, *args: str, wanted: set[str]) -> tuple[subprocess.Comple
         assert first.startswith("live: open foxglove://open?ds=foxglove-websocket&ds.url=ws://127.0.0.1:"), first
         url = first.split()[-1]
         assert url.startswith("ws://127.0.0.1:") and f"ds.url={url} " in first
-        channels, counts = asyncio.run(_watch(url, wanted, timeout_s=120))
+        channels, counts = receive(url, wanted, timeout_s=120)
         stdout, stderr = process.communicate(timeout=300)
     finally:
         process.kill()

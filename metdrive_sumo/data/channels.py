@@ -1,8 +1,12 @@
-"""The episode's Foxglove channels: one definition for the MCAP recording and the live server.
+"""The episode's Foxglove channels: one definition for the MCAP recording, the live server and zenoh.
 
-Every sink of an episode (the MCAP file of :mod:`~metdrive_sumo.data.recorder`, the WebSocket
-server of :mod:`~metdrive_sumo.data.live`) hangs on the same ``foxglove.Context``, on which
-:class:`EpisodeChannels` opens these channels and logs every frame once (log time = simulation time):
+:class:`EpisodeFrames` builds each frame's messages and encodes them (protobuf for the foxglove
+types, JSON for the ``metdrive.*`` ones), handing each to a sink with its log time (simulation
+time). :class:`EpisodeChannels` is that sink on a ``foxglove.Context``: every sink of an episode
+(the MCAP file of :mod:`~metdrive_sumo.data.recorder`, the WebSocket server of
+:mod:`~metdrive_sumo.data.live`) hangs on the same context, so each frame is built and logged once.
+A distributed worker's job sends the same encoded messages over zenoh
+(:mod:`metdrive_sumo.distributed.bridge`), which a watcher logs on its own context unchanged:
 
 ========== ======================== ============================================================ ======
 topic      schema                   content (units)                                              rate
@@ -25,10 +29,10 @@ from __future__ import annotations
 
 import json
 import math
+from typing import Callable
 
 import foxglove
 import numpy as np
-from foxglove.channels import CompressedImageChannel, FrameTransformsChannel, PointCloudChannel, SceneUpdateChannel
 from foxglove.messages import (Color, CompressedImage, CubePrimitive, FrameTransform, FrameTransforms,
                                LinePrimitive, PackedElementField, PackedElementFieldNumericType, Point3, PointCloud,
                                Pose, Quaternion, SceneEntity, SceneUpdate, Timestamp, Vector3)
@@ -94,6 +98,11 @@ def json_schema(topic: str) -> foxglove.Schema:
     return foxglove.Schema(name=schema["title"], encoding="jsonschema", data=json.dumps(schema).encode())
 
 
+FOXGLOVE_TYPES = {CAMERA: CompressedImage, LIDAR: PointCloud, TF: FrameTransforms, SCENE: SceneUpdate}
+TOPICS = (*FOXGLOVE_TYPES, *JSON_SCHEMAS)
+"""Every topic of an episode: the foxglove-typed ones (protobuf), then the JSON ones."""
+
+
 def yaw_quaternion(heading_rad: float) -> Quaternion:
     return Quaternion(x=0.0, y=0.0, z=math.sin(heading_rad / 2), w=math.cos(heading_rad / 2))
 
@@ -126,20 +135,11 @@ def sensor_transforms(rig: RigConfig) -> list[FrameTransform]:
     ]
 
 
-class EpisodeChannels:
-    """The episode's channels opened on a context, and the messages of each frame built and logged on them.
+class EpisodeFrames:
+    """The messages of an episode's frames, built and encoded, each handed to ``sink(topic, payload, log_time)``."""
 
-    They live as long as their context: a live server opens them once, before any viewer connects,
-    and every episode it serves logs on them (:meth:`start` each).
-    """
-
-    def __init__(self, context: foxglove.Context) -> None:
-        self._camera = CompressedImageChannel(CAMERA, context=context)
-        self._lidar = PointCloudChannel(LIDAR, context=context)
-        self._tf = FrameTransformsChannel(TF, context=context)
-        self._scene = SceneUpdateChannel(SCENE, context=context)
-        self._json = {topic: foxglove.Channel(topic, schema=json_schema(topic), message_encoding="json",
-                                              context=context) for topic in JSON_SCHEMAS}
+    def __init__(self, sink: Callable[[str, bytes, int], None]) -> None:
+        self._sink = sink
         self._lidar_fields = [PackedElementField(name=name, offset=4 * i, type=PackedElementFieldNumericType.Float32)
                               for i, name in enumerate(LIDAR_FIELDS)]
 
@@ -158,15 +158,15 @@ class EpisodeChannels:
         target_xy_m, command = next_target(self._route, snapshot.route_index)
         target_ego_xy_m = to_ego_frame(target_xy_m, ego.x_m, ego.y_m, ego.heading_rad).tolist()
         stamp = Timestamp(log_time // 1_000_000_000, log_time % 1_000_000_000)
-        self._camera.log(CompressedImage(timestamp=stamp, frame_id="camera", data=jpeg, format="jpeg"),
-                         log_time=log_time)
+        self._sink(CAMERA, CompressedImage(timestamp=stamp, frame_id="camera", data=jpeg, format="jpeg").encode(),
+                   log_time)
         points = np.ascontiguousarray(lidar_xyzi, np.float32).tobytes()
-        self._lidar.log(PointCloud(timestamp=stamp, frame_id="lidar", point_stride=4 * len(LIDAR_FIELDS),
-                                   fields=self._lidar_fields, data=points), log_time=log_time)
+        self._sink(LIDAR, PointCloud(timestamp=stamp, frame_id="lidar", point_stride=4 * len(LIDAR_FIELDS),
+                                     fields=self._lidar_fields, data=points).encode(), log_time)
         ego_pose = FrameTransform(timestamp=stamp, parent_frame_id="map", child_frame_id="ego", rotation=yaw_quaternion(
             ego.heading_rad), translation=Vector3(x=ego.x_m, y=ego.y_m, z=0.0))
-        self._tf.log(FrameTransforms(transforms=[ego_pose, *self._static_transforms]), log_time=log_time)
-        self._scene.log(self._scene_update(snapshot, stamp), log_time=log_time)
+        self._sink(TF, FrameTransforms(transforms=[ego_pose, *self._static_transforms]).encode(), log_time)
+        self._sink(SCENE, self._scene_update(snapshot, stamp).encode(), log_time)
         self.log(EGO, log_time, time_s=snapshot.time_s, x_m=ego.x_m, y_m=ego.y_m, heading_rad=ego.heading_rad,
                  speed_mps=ego.speed_mps, steer_angle_rad=ego.steer_angle_rad, steer=ego.steer,
                  throttle=ego.throttle, brake=ego.brake, route_index=snapshot.route_index, length_m=ego.length_m,
@@ -188,7 +188,8 @@ class EpisodeChannels:
             self.log(WAYPOINTS, log_time, waypoints_ego_m=np.asarray(waypoints_ego_m, float).tolist())
 
     def log(self, topic: str, log_time: int, **message: object) -> None:
-        self._json[topic].log(message, log_time=log_time)
+        """A message of a JSON topic."""
+        self._sink(topic, json.dumps(message, separators=(",", ":")).encode(), log_time)
 
     def _scene_update(self, snapshot: Snapshot, stamp: Timestamp) -> SceneUpdate:
         a, ego = snapshot.actors, snapshot.ego
@@ -206,3 +207,23 @@ class EpisodeChannels:
         if self.frames % self._frames_per_route_line == 0:
             entities.append(SceneEntity(timestamp=stamp, frame_id="map", id="route", lines=[self._route_line]))
         return SceneUpdate(entities=entities)
+
+
+class EpisodeChannels(EpisodeFrames):
+    """The episode's channels opened on a context, and the messages of each frame logged on them.
+
+    They live as long as their context: a live server opens them once, before any viewer connects,
+    and every episode it serves logs on them (:meth:`start` each).
+    """
+
+    def __init__(self, context: foxglove.Context) -> None:
+        schemas = {**{topic: kind.get_schema() for topic, kind in FOXGLOVE_TYPES.items()},
+                   **{topic: json_schema(topic) for topic in JSON_SCHEMAS}}
+        self._channels = {topic: foxglove.Channel(topic, schema=schema, context=context,
+                                                  message_encoding="json" if topic in JSON_SCHEMAS else "protobuf")
+                          for topic, schema in schemas.items()}
+        super().__init__(self.log_encoded)
+
+    def log_encoded(self, topic: str, payload: bytes, log_time: int) -> None:
+        """Log one message already encoded (by an :class:`EpisodeFrames`, here or in another process)."""
+        self._channels[topic].log(payload, log_time=log_time)

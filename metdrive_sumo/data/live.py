@@ -64,6 +64,10 @@ class LiveServer:
         """The link that opens this server in the Foxglove desktop app."""
         return f"foxglove://open?ds=foxglove-websocket&ds.url={self.url}"
 
+    def new_episode(self) -> None:
+        """Tell connected viewers to drop what they hold: another episode starts, its time from zero again."""
+        self._server.clear_session()
+
     def stop(self) -> None:
         self._server.stop()
 

@@ -20,6 +20,12 @@ key                                    primitive    payload
 ``metdrive/<run>/live/<worker>/<job>`` put          ``{"job", "worker", "time_s", "wall_s", "x_m", "y_m",
                                                     "speed_mps", "route_m", "route_length_m", "progress_pct",
                                                     "score_pct", "infractions": {key: count}}`` at ``--live-hz``
+``metdrive/<run>/frames/<worker>/<job>`` liveliness  held by a job process while its frames can be watched
+``metdrive/<run>/frames/<worker>/       put          one message of the recording's channel ``/<topic>``
+<job>/<topic>``                                     (``data.channels``: protobuf or JSON, as in the MCAP
+                                                    file), attachment: its log time (ns, u64 little-endian);
+                                                    sent only while a subscriber matches, a frame at most
+                                                    ``--frames-hz`` times a second, dropped under congestion
 =====================================  ===========  ========================================================
 
 ``<token>`` is the first 16 hex digits of the SHA-256 of the ledger attempt id; ``<worker>`` is
@@ -57,6 +63,12 @@ def key(run: str, *chunks: str) -> str:
 def run_of(key_expr: object) -> str:
     """The run id of a key under ``metdrive/<run>/``."""
     return str(key_expr).split("/")[1]
+
+
+def frames_of(key_expr: object) -> tuple[str, str, str]:
+    """(run, worker, job) of a job's frames token ``metdrive/<run>/frames/<worker>/<job>``."""
+    _, run, _, worker, *job = str(key_expr).split("/")
+    return run, worker, "/".join(job)
 
 
 def attempt_token(attempt: str) -> str:

@@ -2,8 +2,8 @@
 
 A job process samples its episode at ``live_hz`` (`LiveSender`, a `run_route` callback) and sends
 each sample to its worker, which puts it on ``metdrive/<run>/live/<worker>/<job>`` (payload in
-`distributed.keys`). Subscribers read through a ``RingChannel(1)``: a slow one sees the latest
-sample, never a backlog that could slow the simulation.
+`distributed.keys`); `watch` shows them (:func:`show_tables`). Subscribers read through a ``RingChannel``:
+a slow one sees the latest samples, never a backlog that could slow the simulation.
 """
 
 from __future__ import annotations
@@ -12,6 +12,8 @@ import time
 from typing import Callable
 
 import zenoh
+from rich.console import Console, Group
+from rich.live import Live
 from rich.table import Table
 
 from metdrive_sumo.distributed import keys
@@ -90,3 +92,15 @@ def snapshot_tables(session: zenoh.Session, listen_s: float, samples: zenoh.Hand
                           f"{data['speed_mps']:.1f}", str(sum(data["infractions"].values())))
         tables += [workers, table]
     return tables
+
+
+def show_tables(session: zenoh.Session, console: Console, once: bool = False) -> None:
+    """`watch`: the tables of every run, refreshed until interrupted (`once`: one snapshot)."""
+    samples = session.declare_subscriber(keys.key("*", "live", "**"), zenoh.handlers.RingChannel(256))
+    if once:
+        console.print(Group(*snapshot_tables(session, 1.5, samples)))
+        return
+    with Live(console=console, auto_refresh=False) as live:
+        while True:
+            live.update(Group(*snapshot_tables(session, 1.0, samples)), refresh=True)
+            time.sleep(0.1)

@@ -52,12 +52,14 @@ def check_hashes(info: dict) -> None:
 
 class Worker:
     def __init__(self, session: zenoh.Session, slots: int = 1, live_hz: float = 2.0,
-                 spool: Path = DEFAULT_SPOOL, log=print) -> None:
+                 spool: Path = DEFAULT_SPOOL, log=print, frames: tuple[str, float] | None = None) -> None:
+        """`frames`: (zenoh JSON5 configuration, frames per second) of the job processes' frames for
+        `watch --foxglove` (`distributed.bridge`); None: no job can be watched."""
         if slots < 1 or live_hz <= 0:
             raise ValueError(f"worker needs --slots >= 1 and --live-hz > 0, got {slots} and {live_hz}")
         self.session, self.slots, self.live_hz, self.log = session, slots, live_hz, log
         self.name = keys.key("x", f"{socket.gethostname()}-{os.getpid()}").rsplit("/", 1)[-1]
-        self.spool = Path(spool)
+        self.spool, self.frames = Path(spool), frames
         self.context = multiprocessing.get_context("spawn")
 
     def find_run(self) -> dict:
@@ -101,7 +103,9 @@ class Worker:
         job, attempt, lease_s = Job.from_json(claim["job"]), claim["attempt"], float(claim["lease_s"])
         live_key = keys.key(self.run, "live", self.name, job.id)
         with self.session.liveliness().declare_token(keys.key(self.run, "attempt", claim["token"])):
-            process, conn = start_job_process(self.context, job, self.info_agent, self.live_hz)
+            frames = None if self.frames is None else {"zenoh_json5": self.frames[0], "frames_hz": self.frames[1],
+                                                         "key": keys.key(self.run, "frames", self.name, job.id)}
+            process, conn = start_job_process(self.context, job, self.info_agent, self.live_hz, frames)
             self.log(f"{attempt}: started ({job.route.net}, seed {job.route.seed})")
             heard_s, renewed_s = None, time.monotonic()  # heard_s: the job process's last sample
             record, lost = None, False
@@ -115,6 +119,8 @@ class Worker:
                     if "live" in message:
                         self.session.put(live_key, keys.encode({**message["live"], "job": job.id,
                                                                 "worker": self.name}))
+                    elif "frames" in message:
+                        self.log(f"{attempt}: {message['frames']} frames sent to watchers")
                     else:
                         record = message
                 elif not process.is_alive():

@@ -16,11 +16,12 @@ import threading
 from collections import deque
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
-from typing import Protocol
+from typing import Callable, Protocol
 
 import libsumo
 
 from metdrive_sumo.errors import UserError
+from metdrive_sumo.agents.base import Agent
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.evaluation.ledger import Job, Ledger, failed_record
 from metdrive_sumo.evaluation.results import record_from_json
@@ -38,8 +39,10 @@ class Executor(Protocol):
         """Return once every job has a result; a KeyboardInterrupt stops the workers and propagates."""
 
 
-def drive(route: RouteJob, agent: AgentSpec, callbacks: list[Callback] = ()) -> RouteRecord:
-    """One route by a fresh agent; an exception becomes a failed record with the leaderboard's status."""
+def drive(route: RouteJob, agent: AgentSpec, callbacks: list[Callback] = (),
+          agent_callbacks: Callable[[Agent], list[Callback]] | None = None) -> RouteRecord:
+    """One route by a fresh agent, with `callbacks` and those `agent_callbacks` makes for that agent; an
+    exception becomes a failed record with the leaderboard's status."""
     if agent.name != "expert":  # torch only where a learned agent drives
         from metdrive_sumo.model.inference import use_driving_threads
 
@@ -48,12 +51,13 @@ def drive(route: RouteJob, agent: AgentSpec, callbacks: list[Callback] = ()) -> 
         driver = make_agent(agent)
     except Exception as error:  # noqa: BLE001  any failure is the route's record
         return failed_record(route, _status("Agent couldn't be set up", error))
+    callbacks = [*callbacks, *(agent_callbacks(driver) if agent_callbacks else ())]
     try:
         context = prepare(route)
     except Exception as error:  # noqa: BLE001
         return failed_record(route, _status("Simulation crashed", error))
     try:
-        return run_route(route, driver, list(callbacks), context)
+        return run_route(route, driver, callbacks, context)
     except libsumo.TraCIException as error:
         return failed_record(route, _status("Simulation crashed", error), context.route.length_m)
     except Exception as error:  # noqa: BLE001
@@ -133,12 +137,13 @@ class LocalPool:
         return True
 
 
-def start_job_process(context: multiprocessing.context.SpawnContext, job: Job, agent: dict, live_hz: float = 0.0
-                      ) -> tuple[multiprocessing.process.BaseProcess, Connection]:
+def start_job_process(context: multiprocessing.context.SpawnContext, job: Job, agent: dict, live_hz: float = 0.0,
+                      frames: dict | None = None) -> tuple[multiprocessing.process.BaseProcess, Connection]:
     """A process driving `job` (body: `worker.work`), started with SIGINT ignored and bound to this
-    process's life, and the end of the pipe its record (and, with `live_hz`, its live samples) arrive on."""
+    process's life, and the end of the pipe its record (and, with `live_hz`, its live samples; with
+    `frames`, the count of frames it sent to watchers) arrive on."""
     receiver, sender = context.Pipe(duplex=False)
-    process = context.Process(target=work, args=(sender, os.getpid(), job.to_json(), agent, live_hz),
+    process = context.Process(target=work, args=(sender, os.getpid(), job.to_json(), agent, live_hz, frames),
                               name=f"route {job.id}", daemon=True)
     if threading.current_thread() is threading.main_thread():
         handler = signal.signal(signal.SIGINT, signal.SIG_IGN)  # the child starts with SIGINT ignored

@@ -22,9 +22,11 @@ def die_with_parent(parent_pid: int) -> None:
         os._exit(1)
 
 
-def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: float = 0.0) -> None:
+def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: float = 0.0,
+         frames: dict | None = None) -> None:
     """Drive the job (`ledger.Job.to_json`) with a fresh agent (a manifest's "agent") and send its record
-    as JSON (with `live_hz`, ``{"live": sample}`` messages before it); Ctrl-C is the parent's to handle."""
+    as JSON (with `live_hz`, ``{"live": sample}`` messages before it; with `frames`, the arguments of a
+    `distributed.bridge.FramePublisher`, ``{"frames": count}``); Ctrl-C is the parent's to handle."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     die_with_parent(parent_pid)
     from metdrive_sumo.evaluation.ledger import Job, agent_from_json
@@ -36,5 +38,10 @@ def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: flo
         from metdrive_sumo.distributed.live import LiveSender
 
         callbacks.append(LiveSender(conn.send, live_hz))
-    conn.send(record_to_json(drive(Job.from_json(job).route, agent_from_json(agent), callbacks)))
+    agent_callbacks = None
+    if frames:
+        from metdrive_sumo.distributed.bridge import FramePublisher
+
+        agent_callbacks = lambda driver: [FramePublisher(conn.send, driver, **frames)]  # noqa: E731
+    conn.send(record_to_json(drive(Job.from_json(job).route, agent_from_json(agent), callbacks, agent_callbacks)))
     conn.close()
