@@ -169,7 +169,7 @@ def _follow(session: zenoh.Session, console: Console, server: LiveServer, change
             if candidates:
                 current = candidates[0]
                 worker = current[1]
-                frames = session.declare_subscriber(f"{keys.key(current[0], 'frames', current[1])}/{current[2]}/*",
+                frames = session.declare_subscriber(keys.key(current[0], "frames", current[1], current[2], "*"),
                                                     zenoh.handlers.RingChannel(64))
                 server.new_episode()
                 _say(console, f"watching job {current[2]} on worker {current[1]} (run {current[0]})")

@@ -20,13 +20,20 @@ key                                    primitive    payload
 ``metdrive/<run>/live/<worker>/<job>`` put          ``{"job", "worker", "time_s", "wall_s", "x_m", "y_m",
                                                     "speed_mps", "route_m", "route_length_m", "progress_pct",
                                                     "score_pct", "infractions": {key: count}}`` at ``--live-hz``
-``metdrive/<run>/frames/<worker>/<job>`` liveliness  held by a job process while its frames can be watched
-``metdrive/<run>/frames/<worker>/       put          one message of the recording's channel ``/<topic>``
-<job>/<topic>``                                     (``data.channels``: protobuf or JSON, as in the MCAP
-                                                    file), attachment: its log time (ns, u64 little-endian);
-                                                    sent only while a subscriber matches, a frame at most
-                                                    ``--frames-hz`` times a second, dropped under congestion
 =====================================  ===========  ========================================================
+
+Frames of a job for ``watch --foxglove`` (`distributed.bridge`), with ``<f>`` standing for
+``metdrive/<run>/frames/<worker>/<job>``:
+
+===============  ===========  ==================================================================
+key              primitive    payload
+===============  ===========  ==================================================================
+``<f>``          liveliness   held by a job process while its frames can be watched
+``<f>/<topic>``  put          one message of the recording's channel ``/<topic>`` (`data.channels`:
+                              protobuf or JSON bytes, as in the MCAP file), attachment: its log
+                              time (ns, u64 little-endian); sent only while a subscriber matches,
+                              a frame at most ``--frames-hz`` times a second, dropped under congestion
+===============  ===========  ==================================================================
 
 ``<token>`` is the first 16 hex digits of the SHA-256 of the ledger attempt id; ``<worker>`` is
 ``host-pid``; ``<job>`` is the ledger job id (``GROUP/ROUTE_ID/repN``, several chunks).
