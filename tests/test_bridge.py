@@ -103,7 +103,7 @@ def test_watch_foxglove_serves_a_workers_job_and_changes_no_record(tmp_path: Pat
         assert code == 0 and len(sent := frames_sent(out)) == 1 and sent[0] >= counts[CAMERA], out
         os.killpg(watcher.pid, signal.SIGINT)
         try:
-            watcher.wait(timeout=60)
+            watcher.wait(timeout=WAIT_S)
         except subprocess.TimeoutExpired:
             os.kill(watcher.pid, signal.SIGABRT)  # faulthandler: where it hangs
         assert watcher.wait(30) == 0 and lines.rest()[-1] == "stopped", lines.rest()
@@ -132,7 +132,7 @@ def test_a_job_nobody_watches_sends_no_frame_and_a_job_not_running_is_one_error_
         with zenoh.open(keys.zenoh_config(connect="tcp/127.0.0.1:17522")) as session:
             tokens = session.liveliness().declare_subscriber(keys.key("*", "frames", "**"))
             code, out = finish(start(tmp_path, "watch", "--connect", "tcp/127.0.0.1:17522", "--foxglove",
-                                     "--job", "suite/9/rep0"), 60)
+                                     "--job", "suite/9/rep0"))
             assert code == 2 and out.splitlines() == [
                 "error: job suite/9/rep0 is not running on any worker (running now: none)"], out
             work = worker(tmp_path, 17522)
