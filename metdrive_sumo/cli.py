@@ -128,7 +128,8 @@ def _add_watch_parser(commands: argparse._SubParsersAction) -> None:
     chosen = watch.add_mutually_exclusive_group()
     chosen.add_argument("--job", metavar="JOB_ID", help="this running job, until it ends (default: the first to run)")
     chosen.add_argument("--worker", metavar="WORKER", help="this worker's jobs, one after another")
-    watch.add_argument("--foxglove-port", type=port_number, default=LIVE_PORT, help="0 picks a free one")
+    watch.add_argument("--foxglove-port", type=port_number, default=LIVE_PORT, metavar="PORT",
+                       help="port of --foxglove; 0 picks a free one")
     _add_zenoh_options(watch)
 
 
