@@ -22,6 +22,19 @@ key                                    primitive    payload
                                                     "score_pct", "infractions": {key: count}}`` at ``--live-hz``
 =====================================  ===========  ========================================================
 
+Frames of a job for ``watch --foxglove`` (`distributed.bridge`), with ``<f>`` standing for
+``metdrive/<run>/frames/<worker>/<job>``:
+
+===============  ===========  ==================================================================
+key              primitive    payload
+===============  ===========  ==================================================================
+``<f>``          liveliness   held by a job process while its frames can be watched
+``<f>/<topic>``  put          one message of the recording's channel ``/<topic>`` (`data.channels`:
+                              protobuf or JSON bytes, as in the MCAP file), attachment: its log
+                              time (ns, u64 little-endian); sent only while a subscriber matches,
+                              a frame at most ``--frames-hz`` times a second, dropped under congestion
+===============  ===========  ==================================================================
+
 ``<token>`` is the first 16 hex digits of the SHA-256 of the ledger attempt id; ``<worker>`` is
 ``host-pid``; ``<job>`` is the ledger job id (``GROUP/ROUTE_ID/repN``, several chunks).
 """
@@ -57,6 +70,12 @@ def key(run: str, *chunks: str) -> str:
 def run_of(key_expr: object) -> str:
     """The run id of a key under ``metdrive/<run>/``."""
     return str(key_expr).split("/")[1]
+
+
+def frames_of(key_expr: object) -> tuple[str, str, str]:
+    """(run, worker, job) of a job's frames token ``metdrive/<run>/frames/<worker>/<job>``."""
+    _, run, _, worker, *job = str(key_expr).split("/")
+    return run, worker, "/".join(job)
 
 
 def attempt_token(attempt: str) -> str:
