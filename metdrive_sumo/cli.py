@@ -24,6 +24,7 @@ from metdrive_sumo.data.live import DEFAULT_PORT as LIVE_PORT
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS
+from metdrive_sumo.studies.command import add_mine_parser, add_study_parser
 from metdrive_sumo.training.commands import add_collect_parser, add_pipeline_parser, add_train_parser
 
 if TYPE_CHECKING:
@@ -151,7 +152,8 @@ def _add_nets_parser(commands: argparse._SubParsersAction) -> None:
 
 SUBCOMMAND_PARSERS = (_add_run_parser, _add_eval_parser, _add_report_parser, _add_coordinator_parser,
                       _add_worker_parser, _add_watch_parser, add_collect_parser, add_train_parser,
-                      add_pipeline_parser, add_ablations_parser, _add_render_parser, _add_nets_parser)  # one function per subcommand, in --help order
+                      add_pipeline_parser, add_ablations_parser, add_study_parser, add_mine_parser, _add_render_parser,
+                      _add_nets_parser)  # one function per subcommand, in --help order
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -13,7 +13,8 @@ A job is one route in one repetition, with a stable id ``GROUP/ROUTE_ID/repN``. 
      "nets_sha256": {net as given: SHA-256 of the net file},
      "code": {"source_sha256": str (of the package's .py files), "git_revision": str | null},
      "options": {"infra_retries": int},
-     "jobs": [{"id": str, "group": str, "repetition": int, "route": {RouteJob fields}}],
+     "jobs": [{"id": str, "group": str, "repetition": int, "route": {RouteJob fields},
+               "stage": {...} (only a staged job: the JSON data its job process stages, see studies)}],
      "created_utc": str, "command": str}
 
 ``created_utc``, ``command``, ``code.git_revision`` and the agent's checkpoint paths are informational;
@@ -74,21 +75,25 @@ class LedgerError(UserError):
 
 @dataclass(frozen=True)
 class Job:
-    """One route in one repetition; its record lands in ``RUN_DIR/group/simulation_results.json``."""
+    """One route in one repetition; its record lands in ``RUN_DIR/group/simulation_results.json``.
+
+    ``stage`` (JSON data, or None) is what the job process stages on the route (`studies.jobs`)."""
 
     id: str
     group: str
     repetition: int
     route: RouteJob
+    stage: dict | None = None
 
     def to_json(self) -> dict[str, object]:
-        return {"id": self.id, "group": self.group, "repetition": self.repetition,
+        data = {"id": self.id, "group": self.group, "repetition": self.repetition,
                 "route": dataclasses.asdict(self.route)}
+        return data if self.stage is None else {**data, "stage": self.stage}
 
     @classmethod
     def from_json(cls, data: dict) -> Job:
         route = dict(data["route"], edges=tuple(data["route"]["edges"]))
-        return cls(data["id"], data["group"], data["repetition"], RouteJob(**route))
+        return cls(data["id"], data["group"], data["repetition"], RouteJob(**route), data.get("stage"))
 
 
 def job_id(group: str, route_id: str, repetition: int) -> str:

@@ -28,6 +28,7 @@ from metdrive_sumo.evaluation.results import record_from_json
 from metdrive_sumo.evaluation.runner import Callback, RouteJob, prepare, run_route
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.evaluation.worker import work
+from metdrive_sumo.studies.encounters import write_job_encounters
 
 STOP_GRACE_S = 3.0  # a terminated worker gets this long before it is killed
 
@@ -117,13 +118,16 @@ class LocalPool:
 
     @staticmethod
     def _collect(ledger: Ledger, task: _Running) -> bool:
-        """Take a finished worker's record, or record its death; False while it is still running."""
+        """Take a finished worker's record (its encounters written first), or record its death; False
+        while it is still running."""
         if task.conn.poll():
             try:
-                record = record_from_json(task.conn.recv(), f"worker of {task.job.id}")
+                message = task.conn.recv()
+                record = record_from_json(message, f"worker of {task.job.id}")
             except (EOFError, OSError):
                 record = None
             if record is not None:
+                write_job_encounters(ledger.run_dir, task.job, message.get("encounters", []))
                 ledger.finish(task.job.id, task.attempt, record)
                 _reap(task)
                 return True

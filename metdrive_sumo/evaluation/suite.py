@@ -88,8 +88,9 @@ class SuiteOutcome:
 def evaluate(routes: list[RouteJob], suite_name: str, agent: AgentSpec, out_dir: Path, *,
              group: Callable[[RouteJob], str] = lambda route: net_label(route.net), repetitions: int = 1,
              workers: int = 2, resume: bool = False, console: Console | None = None, command: str = "",
-             executor: Executor | None = None) -> SuiteOutcome:
-    """Run (or with `resume` continue) every job of the suite into `out_dir`.
+             executor: Executor | None = None, stage: Callable[[RouteJob], dict] | None = None) -> SuiteOutcome:
+    """Run (or with `resume` continue) every job of the suite into `out_dir`; `stage` gives each
+    route's job its stage (`ledger.Job.stage`, the studies').
 
     Raises UserError/OSError before any route runs for bad input; KeyboardInterrupt after stopping
     the workers and writing what finished.
@@ -97,6 +98,8 @@ def evaluate(routes: list[RouteJob], suite_name: str, agent: AgentSpec, out_dir:
     console = console or Console()
     executor = executor or LocalPool(workers)
     jobs = suite_jobs(routes, group, repetitions)
+    if stage is not None:
+        jobs = [replace(job, stage=stage(job.route)) for job in jobs]
     make_agent(agent)  # a bad agent or checkpoint fails here
     for route in routes:
         prepare(route)  # every route must plan

@@ -24,24 +24,31 @@ def die_with_parent(parent_pid: int) -> None:
 
 def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: float = 0.0,
          frames: dict | None = None) -> None:
-    """Drive the job (`ledger.Job.to_json`) with a fresh agent (a manifest's "agent") and send its record
-    as JSON (with `live_hz`, ``{"live": sample}`` messages before it; with `frames`, the arguments of a
+    """Drive the job (`ledger.Job.to_json`, staged if it says so) with a fresh agent (a manifest's "agent")
+    and send its record as JSON with its light encounters under "encounters" (with `live_hz`,
+    ``{"live": sample}`` messages before it; with `frames`, the arguments of a
     `distributed.bridge.FramePublisher`, ``{"frames": count}``); Ctrl-C is the parent's to handle."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     die_with_parent(parent_pid)
     from metdrive_sumo.evaluation.ledger import Job, agent_from_json
     from metdrive_sumo.evaluation.pool import drive
     from metdrive_sumo.evaluation.results import record_to_json
+    from metdrive_sumo.studies.jobs import JobEpisode
 
     callbacks = []
     if live_hz > 0:
         from metdrive_sumo.distributed.live import LiveSender
 
         callbacks.append(LiveSender(conn.send, live_hz))
-    agent_callbacks = None
-    if frames:
+    episode = JobEpisode(Job.from_json(job))
+
+    def agent_callbacks(driver: object) -> list:
+        episode.bind(driver)
+        if not frames:
+            return []
         from metdrive_sumo.distributed.bridge import FramePublisher
 
-        agent_callbacks = lambda driver: [FramePublisher(conn.send, driver, **frames)]  # noqa: E731
-    conn.send(record_to_json(drive(Job.from_json(job).route, agent_from_json(agent), callbacks, agent_callbacks)))
+        return [FramePublisher(conn.send, driver, **frames)]
+    record = drive(episode.job.route, agent_from_json(agent), [*callbacks, *episode.callbacks], agent_callbacks)
+    conn.send({**record_to_json(record), "encounters": episode.encounters_json()})
     conn.close()

@@ -184,3 +184,16 @@ def verdict_counts(encounters: list[Encounter]) -> dict[str, int]:
     """Encounters per verdict kind (every kind listed, zeros included), for a run summary."""
     counts = Counter(encounter.verdict().kind for encounter in encounters)
     return {kind: counts.get(kind, 0) for kind in KINDS}
+
+
+def job_encounters_path(run_dir: Path, job) -> Path:
+    """Where a run ledger's job (`evaluation.ledger.Job`) keeps its encounters: beside its group's
+    results file, ``RUN_DIR/GROUP/encounters/ROUTE_ID.repN.jsonl``."""
+    return Path(run_dir) / job.group / "encounters" / f"{job.route.route_id}.rep{job.repetition}.jsonl"
+
+
+def write_job_encounters(run_dir: Path, job, encounters_json: list[dict]) -> Path:
+    """A job's encounters as its job process sent them (``Encounter.to_json`` each), atomically."""
+    path = job_encounters_path(run_dir, job)
+    write_encounters(path, [Encounter.from_json(data) for data in encounters_json])
+    return path

@@ -12,7 +12,7 @@ approach edge, at least ``MIN_APPROACH_M`` long, and the edge after the junction
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 import numpy as np
@@ -85,7 +85,13 @@ _FAMILY_KEYS = {"name": str, "stage": str, "towns": list, "seeds": list, "turn":
 _STAGE_KEYS = {f.name: f.type for f in fields(StageSpec) if f.name != "kind"}
 
 
-def _family_jobs(family: dict, where: str, nets: dict[str, sumolib.net.Net]) -> list[StudyJob]:
+def episode_seeds(seeds: list[int], count: int) -> list[int]:
+    """The family's seeds, then the integers after its largest: ``count`` of them."""
+    more = max(seeds) + 1
+    return [seeds[j] if j < len(seeds) else more + j - len(seeds) for j in range(count)]
+
+
+def _check_family(family: dict, where: str) -> None:
     for key, value in family.items():
         if key not in _FAMILY_KEYS and key not in _STAGE_KEYS:
             raise StudyError(f"{where}: unknown key '{key}'")
@@ -94,6 +100,8 @@ def _family_jobs(family: dict, where: str, nets: dict[str, sumolib.net.Net]) -> 
     for key in ("name", "stage", "towns", "seeds", "expect"):
         if key not in family:
             raise StudyError(f"{where}: missing key '{key}'")
+    if not family["towns"] or not family["seeds"] or not all(isinstance(s, int) for s in family["seeds"]):
+        raise StudyError(f"{where}: towns and seeds must be non-empty lists (seeds of integers)")
     turn, traffic = family.get("turn", "straight"), family.get("traffic", "light")
     if turn not in TURN_DIRECTIONS:
         raise StudyError(f"{where}.turn: unknown turn '{turn}' (known: {', '.join(TURN_DIRECTIONS)})")
@@ -102,10 +110,20 @@ def _family_jobs(family: dict, where: str, nets: dict[str, sumolib.net.Net]) -> 
     unknown = [kind for kind in family.get("allowed", ()) if kind not in KINDS]
     if unknown:
         raise StudyError(f"{where}.allowed: unknown verdicts {unknown} (known: {', '.join(KINDS)})")
+
+
+def _family_jobs(family: dict, where: str, nets: dict[str, sumolib.net.Net], episodes: int | None,
+                 seed: int) -> list[StudyJob]:
+    _check_family(family, where)
+    turn, traffic = family.get("turn", "straight"), family.get("traffic", "light")
     expect = Expectation(family["expect"], tuple(family.get("allowed", ("correct",))), tuple(family.get("status", ())),
                          family.get("letters", ""), family.get("only_letters", ""), family.get("collisions", False))
+    towns = family["towns"]
+    count = episodes or len(towns) * len(family["seeds"])
+    seeds = episode_seeds(family["seeds"], -(-count // len(towns)))
     jobs = []
-    for k, (town, seed) in enumerate((town, seed) for seed in family["seeds"] for town in family["towns"]):
+    for k in range(count):
+        town, route_seed = towns[k % len(towns)], seed + seeds[k // len(towns)]
         params = {key: (value[k % len(value)] if isinstance(value, list) else value)
                   for key, value in family.items() if key in _STAGE_KEYS}
         try:
@@ -114,24 +132,53 @@ def _family_jobs(family: dict, where: str, nets: dict[str, sumolib.net.Net]) -> 
             raise StudyError(f"{where}: {error}") from error
         if town not in nets:
             nets[town] = read_net(resolve_net(town))
-        edges = staged_route_edges(nets[town], seed, turn)
-        route_id = f"{family['name']}-{town}-{seed}"
-        jobs.append(StudyJob(RouteJob(net=town, seed=seed, route_id=route_id, edges=edges, traffic=traffic),
+        edges = staged_route_edges(nets[town], route_seed, turn)
+        route_id = f"{family['name']}-{town}-{route_seed}"
+        jobs.append(StudyJob(RouteJob(net=town, seed=route_seed, route_id=route_id, edges=edges, traffic=traffic),
                              family["name"], stage, expect))
     return jobs
 
 
-def study_jobs(path: str | Path) -> list[StudyJob]:
-    """Every job of a study file, numbered in file order."""
+def study_jobs(path: str | Path, episodes: int | None = None, seed: int = 0,
+               families: list[str] | None = None) -> list[StudyJob]:
+    """Every job of a study file (or of the named ``families``), numbered in file order.
+
+    Episode k of a family drives town ``towns[k mod T]`` with seed ``seed + seeds'[k div T]`` (seeds':
+    the family's seeds, then the integers after its largest) and the k-th value of each list-valued
+    stage parameter; ``episodes`` (default: towns x seeds) per family."""
     data = read_toml(path, StudyError, "study")
-    families = data.get("family", [])
-    if not families:
+    found = data.get("family", [])
+    if not found:
         raise StudyError(f"{path}: no [[family]] entries")
+    names = [family.get("name") for family in found]
+    unknown = [name for name in families or () if name not in names]
+    if unknown:
+        raise StudyError(f"{path}: no family {unknown[0]!r} (known: {', '.join(map(str, names))})")
     nets: dict[str, sumolib.net.Net] = {}
-    jobs = [job for index, family in enumerate(families)
-            for job in _family_jobs(family, f"{path}: family[{index}]", nets)]
+    jobs = [job for index, family in enumerate(found) if families is None or family.get("name") in families
+            for job in _family_jobs(family, f"{path}: family[{index}]", nets, episodes, seed)]
     return [StudyJob(RouteJob(**{**vars(job.route), "index": index}), job.family, job.stage, job.expect)
             for index, job in enumerate(jobs)]
+
+
+def stage_payload(job: StudyJob) -> dict:
+    """A study job's stage as a ledger job's JSON payload (`ledger.Job.stage`)."""
+    return {"family": job.family, "stage": asdict(job.stage), "expect": asdict(job.expect)}
+
+
+def from_payload(route: RouteJob, payload: dict) -> StudyJob:
+    """The study job of a ledger job's route and stage payload."""
+    expect = {key: tuple(value) if isinstance(value, list) else value for key, value in payload["expect"].items()}
+    return StudyJob(route, payload["family"], StageSpec(**payload["stage"]), Expectation(**expect))
+
+
+def annotate(encounters: list[Encounter], job: StudyJob, stage: LightStage, agent: object) -> None:
+    """Mark each encounter with the study family, stage, agent, whether it is the staged light and the
+    light actions."""
+    for encounter in encounters:
+        encounter.meta.update(family=job.family, stage=job.stage.kind, agent=getattr(agent, "name", ""),
+                              staged=(encounter.tls_id, encounter.link_index) == (stage.tls, stage.link),
+                              actions=stage.actions)
 
 
 def run_study_job(job: StudyJob, agent, callbacks: list = ()) -> tuple[RouteRecord, list[Encounter]]:
@@ -139,10 +186,7 @@ def run_study_job(job: StudyJob, agent, callbacks: list = ()) -> tuple[RouteReco
     context = prepare(job.route)
     stage, log = LightStage(job.stage), EncounterLog(agent)
     record = run_route(job.route, agent, [stage, log, *callbacks], context)
-    for encounter in log.encounters:
-        encounter.meta.update(family=job.family, stage=job.stage.kind, agent=getattr(agent, "name", ""),
-                              staged=(encounter.tls_id, encounter.link_index) == (stage.tls, stage.link),
-                              actions=stage.actions)
+    annotate(log.encounters, job, stage, agent)
     return record, log.encounters
 
 
