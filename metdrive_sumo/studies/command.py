@@ -138,12 +138,17 @@ def write_clips(out_dir: Path, episodes: dict[str, list], specs: list, console) 
             relative = f"{spec.name}/clips/{episode.job.family}/{episode.job.route.route_id}.mcap"
             staged = episode.staged
             kind = "no staged encounter" if staged is None else staged.verdict().kind
-            clip = known.get(relative) if (out_dir / relative).exists() else None
+            clip = known.get(relative) if (out_dir / relative).exists() or relative in known else None
             if clip is None:
                 console.print(f"clip: {relative} ({kind}) ...")
                 clip = {"path": relative, "agent": spec.name, "family": episode.job.family,
                         "route_id": episode.job.route.route_id, "verdict": kind, "problems": episode.problems,
-                        **record_failure_clip(episode.job, spec, out_dir / relative, kind)}
+                        "status": episode.record.status}
+                try:
+                    clip.update(record_failure_clip(episode.job, spec, out_dir / relative, kind))
+                except Exception as error:  # noqa: BLE001  an episode that cannot be driven again has no clip
+                    clip.update(start_s=None, end_s=None, reproduced=False,
+                                verdict_again=f"not driven again ({type(error).__name__}: {error})")
             clips.append(clip)
     write_text_atomic(index_path, json.dumps(clips, indent=1) + "\n")
     lines = ["| clip | verdict | expectation | window (s) | the same verdict again |", "|---|---|---|---|---|"]
