@@ -78,13 +78,13 @@ def study_command(args: argparse.Namespace) -> None:
     agents = list(dict.fromkeys(args.agents))
     checkpoints = parse_checkpoints(args.checkpoint, agents)
     specs = [AgentSpec(name, checkpoints.get(name)) for name in agents]
-    jobs = study_jobs(STUDY_FILES[args.name], args.episodes, args.seed, args.families)
     for spec in specs:
         make_agent(spec)  # a bad agent or checkpoint fails here, before any episode
         manifest = args.out / spec.name / "manifest.json"
         if manifest.exists() and not args.resume:
             raise UsageError(f"{args.out / spec.name} already holds a study run: continue it with --resume, or "
                              f"choose another --out (nothing is deleted)")
+    jobs = study_jobs(STUDY_FILES[args.name], args.episodes, args.seed, args.families)
     payloads = {job.route.route_id: stage_payload(job) for job in jobs}
     family_of = {job.route.route_id: job.family for job in jobs}
     command = "metdrive-sumo " + " ".join(sys.argv[1:])
