@@ -51,6 +51,10 @@ def results(folder: Path) -> list[str]:
     return [entry["job"] for entry in ledger_entries(folder) if entry["kind"] == "result"]
 
 
+def claims(folder: Path) -> int:
+    return sum(entry["kind"] == "claim" for entry in ledger_entries(folder))
+
+
 def rows(folder: Path) -> list[dict]:
     return json.loads((folder / "study" / "tables.json").read_text())["rows"]
 
@@ -88,7 +92,9 @@ def test_ctrl_c_then_resume_reruns_nothing_finished_and_gives_the_same_tables(
         tmp_path: Path, uninterrupted: Path) -> None:
     process = start(tmp_path)
     deadline = time.monotonic() + 300
-    while not results(tmp_path):
+    # Ctrl-C once a job has finished and the next one has been claimed: the executor ignores SIGINT
+    # while it starts a job process (which must start with it ignored)
+    while not (results(tmp_path) and claims(tmp_path) > len(results(tmp_path)) + 1):
         assert process.poll() is None, finish(process)[1]
         assert time.monotonic() < deadline, "timed out"
         time.sleep(0.05)
@@ -96,6 +102,7 @@ def test_ctrl_c_then_resume_reruns_nothing_finished_and_gives_the_same_tables(
     code, output = finish(process)
     done_at_stop = results(tmp_path)
     assert code == 130 and f"stopped: {len(done_at_stop)} of {EPISODES} jobs done" in output, output
+    assert sum(row["episodes"] for row in rows(tmp_path)) == len(done_at_stop)  # the tables of what finished
     code, output = finish(start(tmp_path, "--resume"))
     assert code == 0, output
     log = ledger_entries(tmp_path)

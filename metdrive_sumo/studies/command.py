@@ -65,16 +65,12 @@ def parse_checkpoints(items: list[str], agents: list[str]) -> dict[str, Path]:
 
 
 def study_command(args: argparse.Namespace) -> None:
-    from rich.table import Table
-
     from metdrive_sumo.agents.registry import AgentSpec, make_agent
     from metdrive_sumo.console import make_console
-
-    console = make_console()
     from metdrive_sumo.evaluation.suite import evaluate
-    from metdrive_sumo.studies.tables import load_episodes, study_rows, write_tables
     from metdrive_sumo.studies.traffic_lights import stage_payload, study_jobs
 
+    console = make_console()
     agents = list(dict.fromkeys(args.agents))
     checkpoints = parse_checkpoints(args.checkpoint, agents)
     specs = [AgentSpec(name, checkpoints.get(name)) for name in agents]
@@ -89,26 +85,40 @@ def study_command(args: argparse.Namespace) -> None:
     family_of = {job.route.route_id: job.family for job in jobs}
     command = "metdrive-sumo " + " ".join(sys.argv[1:])
     families = len(set(family_of.values()))
-    for spec in specs:
-        console.print(f"study {args.name}: {len(jobs)} episodes ({families} families), agent {spec.name}, "
-                      f"{args.workers} workers")
-        evaluate([job.route for job in jobs], args.name, spec, args.out / spec.name,
-                 group=lambda route: family_of[route.route_id], workers=args.workers,
-                 resume=args.resume and (args.out / spec.name / "manifest.json").exists(), console=console,
-                 command=command, stage=lambda route: payloads[route.route_id])
-    episodes = {spec.name: load_episodes(args.out / spec.name, spec.name) for spec in specs}
+    try:
+        for spec in specs:
+            console.print(f"study {args.name}: {len(jobs)} episodes ({families} families), agent {spec.name}, "
+                          f"{args.workers} workers")
+            evaluate([job.route for job in jobs], args.name, spec, args.out / spec.name,
+                     group=lambda route: family_of[route.route_id], workers=args.workers,
+                     resume=args.resume and (args.out / spec.name / "manifest.json").exists(), console=console,
+                     command=command, stage=lambda route: payloads[route.route_id])
+    except KeyboardInterrupt:
+        write_outputs(args.out, specs, command, console, clips=False)  # what finished; clips when it is done
+        raise
+    write_outputs(args.out, specs, command, console, clips=args.clips)
+
+
+def write_outputs(out_dir: Path, specs: list, command: str, console, clips: bool) -> None:
+    """Tables, speed profiles and (with ``clips``) failure clips of every finished episode in the study folder."""
+    from rich.table import Table
+
+    from metdrive_sumo.studies.tables import load_episodes, study_rows, write_tables
+
+    episodes = {spec.name: load_episodes(out_dir / spec.name, spec.name) for spec in specs
+                if (out_dir / spec.name / "manifest.json").exists()}
     rows = study_rows([episode for found in episodes.values() for episode in found])
-    tables = write_tables(args.out, rows, command)
-    plots = write_plots(args.out, episodes)
-    clips = write_clips(args.out, episodes, specs, console) if args.clips else []
+    tables = write_tables(out_dir, rows, command)
+    plots = write_plots(out_dir, episodes)
+    found_clips = write_clips(out_dir, episodes, [s for s in specs if s.name in episodes], console) if clips else []
     table = Table("family", "agent", "episodes", "correct", "ran_red", "stalled_at_green", "expectation met")
     for row in rows:
         table.add_row(row["family"], row["agent"], str(row["episodes"]),
                       *(f"{row[key]['count']}/{row[key]['n']}" for key in ("correct", "ran_red", "stalled_at_green",
                                                                              "expectation_met")))
     console.print(table)
-    console.print(f"tables: {tables[0]}; {len(plots)} speed profiles in {args.out / 'plots'}; "
-                  f"{len(clips)} failure clips ({args.out / 'clips.md'})")
+    console.print(f"tables: {tables[0]}; {len(plots)} speed profiles in {out_dir / 'plots'}"
+                  + (f"; {len(found_clips)} failure clips ({out_dir / 'clips.md'})" if clips else ""))
 
 
 def write_plots(out_dir: Path, episodes: dict[str, list]) -> list[Path]:
@@ -160,9 +170,9 @@ def write_clips(out_dir: Path, episodes: dict[str, list], specs: list, console) 
 
 def mine_command(args: argparse.Namespace) -> None:
     from metdrive_sumo.console import make_console
+    from metdrive_sumo.studies.mining import mine, print_events, write_event_clips, write_events
 
     console = make_console()
-    from metdrive_sumo.studies.mining import mine, print_events, write_event_clips, write_events
 
     events = mine(args.sources, include_correct=args.all)
     if args.clips:

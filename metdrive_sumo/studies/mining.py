@@ -24,7 +24,7 @@ from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoderFactory
 from metdrive_sumo.atomic import write_text_atomic
 from metdrive_sumo.data.episode import EGO, LIGHT, SCENE, _actor_boxes
 from metdrive_sumo.errors import UserError
-from metdrive_sumo.evaluation.ledger import Job, Ledger, agent_from_json
+from metdrive_sumo.evaluation.ledger import Job, agent_from_json
 from metdrive_sumo.studies.clips import MARGIN_S, cut_mcap, encounter_window_s
 from metdrive_sumo.studies.encounters import (APPROACH_M, JUNCTION_AFTER_M, PATH_AHEAD_M, PATH_MARGIN_M, SERIES,
                                               Encounter, job_encounters_path, read_encounters)
@@ -118,11 +118,14 @@ def run_command(job: Job, agent: dict) -> str:
 
 
 def run_events(run_dir: Path) -> list[Event]:
-    ledger = Ledger.open(run_dir)
-    ledger.close()
-    agent = ledger.manifest["agent"]
+    """The encounters of a run folder's jobs, read only (the run may still be going)."""
+    try:
+        manifest = json.loads((run_dir / "manifest.json").read_text(encoding="utf-8"))
+        agent, jobs = manifest["agent"], [Job.from_json(job) for job in manifest["jobs"]]
+    except (OSError, ValueError, KeyError, TypeError) as error:
+        raise MiningError(f"{run_dir / 'manifest.json'}: not a run manifest ({type(error).__name__}: {error})") from error
     events = []
-    for job in ledger.jobs.values():
+    for job in jobs:
         path = job_encounters_path(run_dir, job)
         if not path.exists():
             continue
