@@ -24,6 +24,8 @@ from metdrive_sumo.evaluation.results import write_text_atomic
 from metdrive_sumo.evaluation.runner import MAX_SEED, RouteJob, prepare
 from metdrive_sumo.evaluation.scoring import RouteRecord, global_record
 from metdrive_sumo.evaluation.suite_progress import SuiteProgress
+from metdrive_sumo.world.sumo import read_net
+from metdrive_sumo.world.towns import resolve_net
 
 INFRA_RETRIES = 2  # a job whose worker dies is retried this many times, then recorded as crashed
 TRAFFIC_SEED_RULE = "repetition 0: the route's seed; repetition r > 0: numpy SeedSequence([seed, r]) mod 2^31"
@@ -101,8 +103,9 @@ def evaluate(routes: list[RouteJob], suite_name: str, agent: AgentSpec, out_dir:
     if stage is not None:
         jobs = [replace(job, stage=stage(job.route)) for job in jobs]
     make_agent(agent)  # a bad agent or checkpoint fails here
+    nets = {net: read_net(resolve_net(net)) for net in dict.fromkeys(route.net for route in routes)}
     for route in routes:
-        prepare(route)  # every route must plan
+        prepare(route, nets[route.net])  # every route must plan (each net read once)
     manifest = build_manifest(suite_name, jobs, agent, repetitions, TRAFFIC_SEED_RULE, INFRA_RETRIES, command)
     ledger = Ledger.start(out_dir, manifest, resume)
     _write_route_files(routes, group, out_dir)
