@@ -32,8 +32,10 @@ EPISODES = 4
 
 
 def start(folder: Path, *extra: str) -> subprocess.Popen[str]:
+    """The study command as a user starts it: with Ctrl-C on (also when the tests run in a background job)."""
     return subprocess.Popen([*CLI, *STUDY, *extra], cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, start_new_session=True)
+                            text=True, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
 def finish(process: subprocess.Popen[str]) -> tuple[int, str]:
