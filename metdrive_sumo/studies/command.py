@@ -137,12 +137,11 @@ def write_plots(out_dir: Path, episodes: dict[str, list]) -> list[Path]:
 
 def write_clips(out_dir: Path, episodes: dict[str, list], specs: list, console) -> list[dict]:
     """An MCAP clip of every failure (kept across resumes), and their list in ``OUT/clips.md|json``."""
-    from metdrive_sumo.evaluation.results import write_text_atomic
     from metdrive_sumo.studies.clips import record_failure_clip
 
     index_path = out_dir / "clips.json"
     known = {c["path"]: c for c in json.loads(index_path.read_text())} if index_path.exists() else {}
-    clips = []
+    clips: list[dict] = []
     for spec in specs:
         for episode in (e for e in episodes[spec.name] if e.failed):
             relative = f"{spec.name}/clips/{episode.job.family}/{episode.job.route.route_id}.mcap"
@@ -160,12 +159,19 @@ def write_clips(out_dir: Path, episodes: dict[str, list], specs: list, console) 
                     clip.update(start_s=None, end_s=None, reproduced=False,
                                 verdict_again=f"not driven again ({type(error).__name__}: {error})")
             clips.append(clip)
-    write_text_atomic(index_path, json.dumps(clips, indent=1) + "\n")
+            _write_clip_index(out_dir, clips)  # after each: a stopped study keeps the clips it made
+    _write_clip_index(out_dir, clips)
+    return clips
+
+
+def _write_clip_index(out_dir: Path, clips: list[dict]) -> None:
+    from metdrive_sumo.evaluation.results import write_text_atomic
+
+    write_text_atomic(out_dir / "clips.json", json.dumps(clips, indent=1) + "\n")
     lines = ["| clip | verdict | expectation | window (s) | the same verdict again |", "|---|---|---|---|---|"]
     lines += [f"| {c['path']} | {c['verdict']} | {'; '.join(c['problems']) or 'met'} | {c['start_s']}–{c['end_s']} | "
               f"{'yes' if c['reproduced'] else 'no: ' + c['verdict_again']} |" for c in clips]
     write_text_atomic(out_dir / "clips.md", "\n".join(lines) + "\n")
-    return clips
 
 
 def mine_command(args: argparse.Namespace) -> None:
