@@ -29,7 +29,8 @@ WAIT_S = 240.0
 
 def start(folder: Path, *args: str) -> subprocess.Popen[str]:
     return subprocess.Popen([*CLI, *args], cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            start_new_session=True)
+                            start_new_session=True,  # Ctrl-C on, even where pytest runs as a background job
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
 def run_of_one_route(folder: Path, port: int, seed: int) -> subprocess.Popen[str]:

@@ -32,7 +32,8 @@ def start_eval(folder: Path, *extra: str) -> subprocess.Popen[str]:
     (folder / "suite.toml").write_text(SUITE)
     return subprocess.Popen([*EVAL, "--scenario", "suite.toml",
                              "--agent", "expert", "--workers", "2", "--out", "run", *extra], cwd=folder,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # Ctrl-C on
 
 
 def finish(process: subprocess.Popen[str]) -> tuple[int, str]:
