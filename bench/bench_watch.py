@@ -60,7 +60,7 @@ def watcher(port: int) -> None:
         print(json.dumps({"messages": messages, "MB": round(size / 1e6, 1)}), flush=True)
 
 
-def helper(*args: str) -> subprocess.Popen:
+def side_process(*args: str) -> subprocess.Popen:
     process = subprocess.Popen([sys.executable, __file__, *args], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                text=True)
     process.stdout.readline()  # "up" / "subscribed"
@@ -71,7 +71,7 @@ def timed_job(job: RouteJob, frames_hz: float | None, watcher_mode: str | None) 
     """(CPU s, wall s, frames sent and what the watcher received) of one route."""
     context = prepare(job)
     agent = ExpertAgent()
-    watching = helper("--watcher", str(PORT)) if watcher_mode else None
+    watching = side_process("--watcher", str(PORT)) if watcher_mode else None
     if watcher_mode == "stalled":
         watching.send_signal(signal.SIGSTOP)
     config = str(keys.zenoh_config(connect=f"tcp/127.0.0.1:{PORT}"))
@@ -105,7 +105,7 @@ def main() -> None:
         return watcher(args.watcher)
 
     job = RouteJob(net=args.net, seed=args.seed, route_length_m=args.route_length, traffic=args.traffic)
-    hub = helper("--router", str(PORT))
+    hub = side_process("--router", str(PORT))
     variants = [("bare job", None, None), ("frames, no watcher", args.frames_hz, None),
                 ("frames, one watcher", args.frames_hz, "reading"),
                 ("frames, one stalled watcher", args.frames_hz, "stalled")]
