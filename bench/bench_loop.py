@@ -6,8 +6,13 @@ the agent's parts (rig, input building, forward, safety rules, controller) and t
 (ego dynamics, criteria, traffic upkeep). In the same run it replays every 10th policy step's
 recorded snapshot through a fresh rig and its recorded inputs through the agent's frozen network
 in a tight loop (the isolated costs), and prints loop wall / (bare SUMO + isolated forward + rig).
+The forward is timed in wall and in the driving thread's CPU seconds, in the loop and isolated: on a
+loaded machine CPU time tells the network's own work from waiting for a core.
+The process drives as ``run`` and ``eval`` do (one torch thread: ``use_driving_threads``);
+``--backend`` picks what runs the network.
 
     python bench/bench_loop.py [--agent metdrive|expert] [--towns town02 town05] [--seed 1]
+        [--route-length 1000] [--backend torch|onnxruntime]
 """
 
 from __future__ import annotations
@@ -19,9 +24,10 @@ import numpy as np
 import torch
 
 from metdrive_sumo.agents.metdrive import MetDriveAgent
-from metdrive_sumo.agents.registry import AgentSpec, make_agent
+from metdrive_sumo.agents.registry import BACKENDS, AgentSpec, make_agent
 from metdrive_sumo.data.features import next_target
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+from metdrive_sumo.model.inference import use_driving_threads
 from metdrive_sumo.sensors.geometry import TownGeometry
 from metdrive_sumo.sensors.rig import SensorRig
 from metdrive_sumo.types import Control, Snapshot
@@ -61,30 +67,33 @@ class _Recorded:
         return control
 
 
-def best_mean_s(calls: list, passes: int = 3) -> float:
-    """The best over ``passes`` of the mean wall seconds per call of ``calls`` run back to back."""
-    best = float("inf")
+def best_mean_s(calls: list, passes: int = 3) -> tuple[float, float]:
+    """(wall, this thread's CPU) seconds per call of ``calls`` run back to back: the best pass's mean."""
+    best, best_cpu = float("inf"), float("inf")
     for _ in range(passes):
-        started_s = time.perf_counter()
+        started_s, started_cpu_s = time.perf_counter(), time.thread_time()
         for call in calls:
             call()
         best = min(best, (time.perf_counter() - started_s) / len(calls))
-    return best
+        best_cpu = min(best_cpu, (time.thread_time() - started_cpu_s) / len(calls))
+    return best, best_cpu
 
 
-def isolated_s(recorded: _Recorded, net) -> tuple[float, float]:
-    """(forward, rig) seconds per policy step, replayed out of the loop on the recorded steps."""
+def isolated_s(recorded: _Recorded, net) -> tuple[float, float, float]:
+    """(forward wall, forward CPU, rig wall) seconds per policy step, replayed out of the loop on the
+    recorded steps."""
     agent = recorded.agent
     if not isinstance(agent, MetDriveAgent):
-        return 0.0, 0.0
-    driver = agent._drivers[0]
-    forward_s = best_mean_s([lambda inputs=inputs: driver(inputs) for inputs in recorded.inputs])
+        return 0.0, 0.0, 0.0
+    forward_s, forward_cpu_s = best_mean_s([lambda inputs=inputs, driver=driver: driver(inputs)
+                                            for inputs in recorded.inputs for driver in agent._drivers])
     rig = SensorRig(agent.rig_config, TownGeometry.from_sumolib(net))
     rng = np.random.default_rng(0)
     route = agent._route
-    rig_s = best_mean_s([lambda s=s: rig.observe(s, rng, next_target(route, s.route_index)[0])
-                         for s in recorded.snapshots], passes=1)
-    return forward_s * len(agent._drivers), rig_s
+    rig_s, _ = best_mean_s([lambda s=s: rig.observe(s, rng, next_target(route, s.route_index)[0])
+                            for s in recorded.snapshots], passes=1)
+    members = len(agent._drivers)
+    return forward_s * members, forward_cpu_s * members, rig_s
 
 
 def main() -> None:
@@ -93,17 +102,20 @@ def main() -> None:
     parser.add_argument("--towns", nargs="+", default=["town02", "town05"])
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--route-length", type=float, default=1000.0)
+    parser.add_argument("--backend", default="torch", choices=BACKENDS, help="what runs the network")
     args = parser.parse_args()
-    torch.set_num_threads(1)
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} thread, agent {args.agent}, dense traffic, "
-          f"seed {args.seed}, {args.route_length:.0f} m routes")
+    use_driving_threads()
+    backend = f", backend {args.backend}" if args.agent == "metdrive" else ""
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} torch thread, agent {args.agent}{backend}, dense traffic, seed {args.seed}, {args.route_length:.0f} m routes")
     parts = ("SUMO", "snapshot", "rig", "inputs", "forward", "safety", "control", "rest")
     print(f"\n{'town':7} {'veh':>4} {'sim s':>6} {'wall s':>6} {'x real':>6} | ms per policy step: "
-          + " ".join(f"{p:>8}" for p in parts) + f" {'total':>6} | isolated: {'fwd':>5} {'rig':>5} | loop/bare")
+          + " ".join(f"{p:>8}" for p in parts) + f" {'total':>6} | isolated: {'fwd':>5} {'rig':>5} | loop/bare"
+          + " | forward CPU ms: loop isolated")
     for town in args.towns:
         job = RouteJob(net=town, seed=args.seed, route_length_m=args.route_length, traffic="dense")
         context = prepare(job)
-        keep, agent = _KeepWorld(), _Recorded(make_agent(AgentSpec(name=args.agent)))
+        spec = AgentSpec(name=args.agent, backend=args.backend) if args.agent == "metdrive" else AgentSpec(args.agent)
+        keep, agent = _KeepWorld(), _Recorded(make_agent(spec))
         started_s = time.perf_counter()
         record = run_route(job, agent, [keep], context)
         wall_s = time.perf_counter() - started_s
@@ -113,12 +125,14 @@ def main() -> None:
         split = {"SUMO": world.sumo_step_wall_s, "snapshot": world.snapshot_wall_s,
                  **{p: agent_parts.get(p, 0.0) for p in parts[2:-1]}}
         split["rest"] = wall_s - sum(split.values())
-        forward_s, rig_s = isolated_s(agent, context.net)
+        forward_s, forward_cpu_s, rig_s = isolated_s(agent, context.net)
         bare_s = world.sumo_step_wall_s + steps * (forward_s + rig_s)
         sim_s = record.duration_game_s
+        loop_cpu_ms = clock.cpu_s.get("forward", 0.0) / steps * 1e3 if clock else 0.0
         print(f"{town:7} {world.traffic.population.vehicles:4d} {sim_s:6.1f} {wall_s:6.2f} {sim_s / wall_s:6.1f} | "
               f"{'':19}" + " ".join(f"{split[p] / steps * 1e3:8.2f}" for p in parts)
-              + f" {wall_s / steps * 1e3:6.2f} | {'':9} {forward_s * 1e3:5.2f} {rig_s * 1e3:5.2f} | {wall_s / bare_s:9.2f}")
+              + f" {wall_s / steps * 1e3:6.2f} | {'':9} {forward_s * 1e3:5.2f} {rig_s * 1e3:5.2f} | {wall_s / bare_s:9.2f}"
+              + f" | {'':15}{loop_cpu_ms:5.2f} {forward_cpu_s * 1e3:8.2f}")
 
 
 if __name__ == "__main__":

@@ -6,8 +6,10 @@ Each measurement runs in a fresh interpreter (thread pools are not re-sized mid-
 reports the best of several repeats, so other load on a shared machine inflates it least. The
 first section drives the shipped METDrive-lite agent 5 s through town02 in dense traffic, keeps every
 policy step's inputs and times the agent's frozen network on them, one thread, as the loop runs it;
-with ``--backends`` also ONNX Runtime and OpenVINO (``pip install onnxruntime onnxscript openvino``)
-on the same inputs, with their largest difference from torch's outputs.
+with ``--backends`` also ONNX Runtime (the agent's ``--backend onnxruntime``, its export cached as
+the agent caches it) and OpenVINO (``pip install openvino``) on the same inputs, with their largest
+difference from torch's outputs. The real-input times are taken as bench/bench_loop.py takes its
+isolated forward: the best pass's mean per call, in wall and in the thread's CPU seconds.
 
     python bench/bench_model.py [--train-batch 32] [--aux] [--path-points 10] [--backends] [--real-only]
 
@@ -27,6 +29,7 @@ from pathlib import Path
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 from metdrive_sumo.model import build_model  # noqa: E402
 from metdrive_sumo.model.inference import FrozenDriver  # noqa: E402
 
@@ -114,61 +117,51 @@ def recorded_inputs(seconds_s: float) -> tuple[object, list[dict[str, torch.Tens
 
 
 def measure_real(backends: bool) -> dict[str, float]:
-    """Runs in the worker process: ms per forward of the shipped agent's network on its real inputs."""
-    torch.set_num_threads(1)
+    """Runs in the worker process: ms per forward of the shipped agent's network on its real inputs,
+    timed as bench/bench_loop.py times its isolated forward (the best pass's mean, wall and CPU)."""
+    from bench_loop import best_mean_s
+
+    from metdrive_sumo.model.inference import OnnxDriver, use_driving_threads
+
+    use_driving_threads()
     agent, inputs = recorded_inputs(5.0)
     driver = agent._drivers[0]
-    channels_last = [{**x, "image": x["image"].permute(0, 2, 3, 1).contiguous().permute(0, 3, 1, 2)} for x in inputs]
-    runs = {"torch frozen (the agent's driver)": lambda x: driver(x),
-            "torch frozen, image strided channels-last (as fed before)": None}
+    runs = {"torch frozen (the agent's driver)": driver}
     reference = [driver(x) for x in inputs]
     result: dict[str, float] = {}
     if backends:
-        runs.update(backend_runs(agent.model, driver, inputs, reference, result))
-    best = {name: float("inf") for name in runs}
+        runs["ONNX Runtime (--backend onnxruntime)"] = OnnxDriver(agent.model, agent.checkpoint)
+        runs["OpenVINO"] = openvino_run(agent.model, driver, inputs)
+        for name, run in list(runs.items())[1:]:
+            result[f"{name} max |diff|"] = max(float((out - ref[key]).abs().max()) for x, ref in zip(inputs, reference)
+                                               for key, out in run(x).items())
+    best = {name: (float("inf"), float("inf")) for name in runs}
     for _ in range(5):  # interleaved, so a burst of other load hits all alike
         for name, run in runs.items():
-            feed = channels_last if run is None else inputs
-            call = driver if run is None else run
-            started_s = time.perf_counter()
-            for x in feed:
-                call(x)
-            best[name] = min(best[name], (time.perf_counter() - started_s) / len(feed))
-    return {**result, **{f"{name} ms": seconds * 1e3 for name, seconds in best.items()}, "steps": len(inputs)}
+            wall_s, cpu_s = best_mean_s([lambda x=x, run=run: run(x) for x in inputs], passes=1)
+            best[name] = (min(best[name][0], wall_s), min(best[name][1], cpu_s))
+    return {**result, **{f"{name} ms": wall_s * 1e3 for name, (wall_s, _) in best.items()},
+            **{f"{name} CPU ms": cpu_s * 1e3 for name, (_, cpu_s) in best.items()}, "steps": len(inputs)}
 
 
-def backend_runs(model, driver, inputs, reference, result: dict[str, float]) -> dict:
-    """ONNX Runtime and OpenVINO sessions of the model, one thread each; their max |difference| from
-    torch's outputs go into ``result``."""
-    import tempfile
+def openvino_run(model, driver, inputs):
+    """The network under OpenVINO (converted from its TorchScript trace; one thread), outputs as the driver's."""
     import warnings
 
-    import numpy as np
-    import onnxruntime
     import openvino
 
     from metdrive_sumo.model.inference import _PositionalInputs
 
     wrapper = _PositionalInputs(model, driver.keys).eval()
     example = tuple(inputs[0][key] for key in driver.keys)
-    with tempfile.TemporaryDirectory() as folder, warnings.catch_warnings():
+    with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        path = f"{folder}/model.onnx"
-        torch.onnx.export(wrapper, example, path, input_names=list(driver.keys), output_names=list(driver.outputs),
-                          dynamo=True, verbose=False)
-        options = onnxruntime.SessionOptions()
-        options.intra_op_num_threads = options.inter_op_num_threads = 1
-        session = onnxruntime.InferenceSession(path, options, providers=["CPUExecutionProvider"])
-    compiled = openvino.Core().compile_model(
-        openvino.convert_model(torch.jit.trace(wrapper, example, check_trace=False), example_input=example), "CPU",
-        {"INFERENCE_NUM_THREADS": 1, "PERFORMANCE_HINT": "LATENCY", "INFERENCE_PRECISION_HINT": "f32"})
+        compiled = openvino.Core().compile_model(
+            openvino.convert_model(torch.jit.trace(wrapper, example, check_trace=False), example_input=example), "CPU",
+            {"INFERENCE_NUM_THREADS": 1, "PERFORMANCE_HINT": "LATENCY", "INFERENCE_PRECISION_HINT": "f32"})
     request = compiled.create_infer_request()
-    runs = {"ONNX Runtime": lambda x: session.run(None, {key: x[key].numpy() for key in driver.keys}),
-            "OpenVINO": lambda x: list(request.infer([x[key].numpy() for key in driver.keys]).values())}
-    for name, run in runs.items():
-        result[f"{name} max |diff|"] = max(float(np.abs(np.asarray(out) - ref[key].numpy()).max())
-                                           for x, ref in zip(inputs, reference) for out, key in zip(run(x), driver.outputs))
-    return runs
+    return lambda x: {key: torch.from_numpy(out) for key, out in
+                      zip(driver.outputs, request.infer([x[key].numpy() for key in driver.keys]).values())}
 
 
 def in_subprocess(preset: str, threads: int, batch: int, train: bool, aux: bool, path_points: int) -> dict[str, float]:
@@ -203,8 +196,8 @@ def main() -> None:
     command = [sys.executable, __file__, "--real-worker", str(int(args.backends))]
     real = json.loads(subprocess.run(command, check=True, capture_output=True, text=True).stdout.strip().splitlines()[-1])
     print(f"\nshipped METDrive-lite, batch 1, 1 thread, {real.pop('steps')} real closed-loop inputs (town02 dense, 5 s)")
-    torch_ms = real["torch frozen (the agent's driver) ms"]
     for name, value in real.items():
+        torch_ms = real["torch frozen (the agent's driver) " + ("CPU ms" if name.endswith("CPU ms") else "ms")]
         ratio = f"  (x{torch_ms / value:.2f} of torch)" if name.endswith(" ms") else ""
         print(f"  {name:60s} {value:10.3g}{ratio}")
     if args.real_only:

@@ -8,7 +8,7 @@ import dataclasses
 from pathlib import Path
 from typing import Callable, NoReturn
 
-from metdrive_sumo.agents.registry import AGENTS, DEFAULT_AGENT, AgentSpec
+from metdrive_sumo.agents.registry import AGENTS, BACKENDS, DEFAULT_AGENT, AgentSpec
 from metdrive_sumo.data.features import HISTORY_CONTROLS
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.model.config import VARIANTS
@@ -69,10 +69,15 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--lidar-brake", action=argparse.BooleanOptionalAction, default=AgentSpec.lidar_brake,
                         help="a learned agent brakes for LiDAR returns at road-user height along its own waypoints "
                              "(default: on; it raised the shipped agent's held-out DS from 75.6 to 81.6)")
+    parser.add_argument("--backend", default=AgentSpec.backend, choices=BACKENDS,
+                        help="what runs a learned agent's network: torch (default, the reference) or onnxruntime "
+                             "(about 2.5x faster forward, outputs within 1e-5 of torch's; the 'fast' extra; exported "
+                             "once per checkpoint into the user's cache, or $METDRIVE_SUMO_CACHE)")
 
 
 def agent_spec(args: argparse.Namespace) -> AgentSpec:
-    return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index, args.lidar_brake, tuple(args.ensemble))
+    return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index, args.lidar_brake, tuple(args.ensemble),
+                     args.backend)
 
 
 def add_traffic_options(parser: argparse.ArgumentParser) -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import logging
 import math
 from dataclasses import replace
@@ -17,8 +18,8 @@ from metdrive_sumo.agents.registry import AGENTS, AgentSpec, default_checkpoint,
 from metdrive_sumo.control.pid import pure_pursuit_steer
 from metdrive_sumo.data.features import ego_records_to_array, history_features, smooth_controls, target_point_ego
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
-from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, save_checkpoint
-from metdrive_sumo.model.inference import FrozenDriver
+from metdrive_sumo.model import CheckpointError, build_model, inference, load_checkpoint, save_checkpoint
+from metdrive_sumo.model.inference import ONNX_TOLERANCE, FrozenDriver
 from metdrive_sumo.sensors import LidarConfig, SensorRig, TownGeometry
 from metdrive_sumo.training.spec import INPUT_SPEC_KEY, InputSpec
 from metdrive_sumo.types import Control, EgoState
@@ -108,6 +109,10 @@ def test_bad_checkpoints_give_one_clear_error(tmp_path: Path) -> None:
         make_agent(AgentSpec("metdrive", _bad_spec_checkpoint(tmp_path)))
     with pytest.raises(ValueError, match="takes no checkpoint"):
         make_agent(AgentSpec("expert", tmp_path / "good.pt"))
+    with pytest.raises(ValueError, match="no backend"):
+        make_agent(AgentSpec("expert", backend="onnxruntime"))
+    with pytest.raises(ValueError, match="unknown backend"):
+        make_agent(AgentSpec("metdrive", tmp_path / "good.pt", backend="tensorrt"))
     with pytest.raises(ValueError, match="unknown agent"):
         make_agent(AgentSpec("autopilot"))
 
@@ -222,14 +227,14 @@ class InputLog:
         return control
 
 
-def reference_inputs(rgb: np.ndarray, bev: torch.Tensor, records: list, agent: MetDriveAgent) -> dict:
+def reference_inputs(rgb: np.ndarray, bev: np.ndarray, records: list, agent: MetDriveAgent) -> dict:
     """The batch of one as the agent built it at commit 350465a: JPEG of a view, transposed, scaled."""
     spec = agent.spec
     _, jpeg = cv2.imencode(".jpg", rgb[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, spec.jpeg_quality])
     image = cv2.imdecode(jpeg, cv2.IMREAD_COLOR)[..., ::-1].transpose(2, 0, 1).astype(np.float32)
     image *= 1.0 / 255.0
     states = smooth_controls(ego_records_to_array(records), spec.control_smoothing_rows)
-    sample = {"image": image, "bev": bev[0].numpy(),
+    sample = {"image": image, "bev": bev,
               "history": history_features(states, len(states) - 1, agent.config.history_len, spec.history_stride),
               "target_point": target_point_ego(states, len(states) - 1), "speed_mps": np.float32(records[-1].speed_mps)}
     return {key: torch.as_tensor(np.asarray(value, dtype=np.float32))[None] for key, value in sample.items()}
@@ -237,17 +242,45 @@ def reference_inputs(rgb: np.ndarray, bev: torch.Tensor, records: list, agent: M
 
 def test_the_agent_outputs_equal_the_reference_path_bit_for_bit_on_a_real_episode() -> None:
     """The shipped agent's inputs and frozen-network outputs over 3 s of town02 dense traffic equal, to the
-    bit, those of the plain input path (reference_inputs) through a network frozen on its own."""
+    bit, those of the plain input path (reference_inputs of a fresh rig's render and BEV) through a
+    network frozen on its own."""
     log = InputLog(make_agent(AgentSpec()))
     drive(log, seconds=3.0)
     agent = log.agent
     rig = SensorRig(agent.rig_config, TownGeometry.from_sumolib(read_net(resolve_net(JOB.net))))
     reference = None
     for snapshot, records, inputs, outputs in log.steps:
-        expected = reference_inputs(rig.image(snapshot), inputs["bev"], records, agent)
+        frame = rig.observe(snapshot, None, np.array([records[-1].target_x_m, records[-1].target_y_m]))
+        expected = reference_inputs(frame.rgb, frame.bev, records, agent)
         reference = reference or FrozenDriver(agent.model, expected)
         assert all(torch.equal(inputs[key], expected[key]) for key in expected)
         expected_outputs = reference(expected)
         assert outputs.keys() == expected_outputs.keys()
         assert all(torch.equal(outputs[key], expected_outputs[key]) for key in outputs)
     assert len(log.steps) >= 30 and float(log.steps[-1][2]["speed_mps"]) > 0.5  # it drove off
+
+
+def test_the_onnxruntime_backend_drives_within_1e_5_of_torch_and_exports_each_checkpoint_once(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """An untrained network of the shipped architecture (path head and all) under ONNX Runtime: on every
+    recorded input of 2 s of town02 its outputs lie within 1e-5 of the frozen torch network's; the export
+    is kept under the checkpoint's SHA-256 and a second agent reads it instead of exporting again."""
+    pytest.importorskip("onnxruntime")
+    monkeypatch.setenv("METDRIVE_SUMO_CACHE", str(tmp_path / "cache"))
+    checkpoint = write_checkpoint(tmp_path / "untrained.pt", num_path_points=10)
+    log = InputLog(make_agent(AgentSpec("metdrive", checkpoint, backend="onnxruntime")))
+    drive(log, seconds=2.0)
+    digest = hashlib.sha256(checkpoint.read_bytes()).hexdigest()
+    assert [path.name for path in (tmp_path / "cache" / "onnx").iterdir()] == [f"{digest}.onnx"]
+    reference = FrozenDriver(log.agent.model, log.steps[0][2])
+    for _, _, inputs, outputs in log.steps:
+        expected = reference(inputs)
+        assert outputs.keys() == expected.keys() == {"waypoints", "path"}
+        assert all(float((outputs[key] - expected[key]).abs().max()) <= ONNX_TOLERANCE for key in outputs)
+    assert len(log.steps) >= 20 and log.agent.non_finite_events == 0
+
+    def no_export(*args) -> None:
+        raise AssertionError("exported again")
+
+    monkeypatch.setattr(inference, "export_onnx", no_export)
+    assert make_agent(AgentSpec("metdrive", checkpoint, backend="onnxruntime"))._drivers

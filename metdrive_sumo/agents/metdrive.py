@@ -10,7 +10,7 @@ Every policy step, from the snapshot alone:
    builds the temporal input exactly as for training (stride and control smoothing from the
    checkpoint's :class:`InputSpec`);
 4. the network (a frozen TorchScript trace of it, :mod:`metdrive_sumo.model.inference`, built on
-   the first step) predicts ego-frame waypoints, and :func:`waypoints_to_control` follows them (steering
+   the first step; with ``backend="onnxruntime"`` its ONNX export under ONNX Runtime) predicts ego-frame waypoints, and :func:`waypoints_to_control` follows them (steering
    along the predicted path instead when the checkpoint has a path head), with
    TransFuser++'s LiDAR safety box guarding the creep rule. An ensemble (more checkpoints trained
    on the same inputs, as TransFuser's leaderboard entries drove) averages its members' outputs;
@@ -40,8 +40,9 @@ from metdrive_sumo.agents.safety import (SafetyConfig, corridor_mask, lidar_evid
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, ControlResult, waypoints_to_control
 from metdrive_sumo.data.features import (EgoRecord, ego_records_to_array, history_features, next_target,
                                          render_camera_input, smooth_controls, target_point_ego)
+from metdrive_sumo.errors import UserError
 from metdrive_sumo.model.checkpoint import CheckpointError, load_checkpoint
-from metdrive_sumo.model.inference import FrozenDriver
+from metdrive_sumo.model.inference import FrozenDriver, OnnxDriver
 from metdrive_sumo.model.metdrive import METDrive
 from metdrive_sumo.sensors.lidar import LidarConfig
 from metdrive_sumo.sensors.rig import SensorFrame, SensorRig
@@ -82,23 +83,28 @@ def ego_record(snapshot: Snapshot, target_xy_m: np.ndarray, command: int) -> Ego
 
 
 class PhaseClock:
-    """Wall seconds summed per named phase: ``lap(name)`` charges the time since the previous lap to ``name``."""
+    """Wall and this thread's CPU seconds summed per named phase: ``lap(name)`` charges the time since the
+    previous lap to ``name`` (CPU time tells work from waiting for a core on a loaded machine)."""
 
     def __init__(self) -> None:
         self.wall_s: dict[str, float] = {}
-        self._last_s = time.perf_counter()
+        self.cpu_s: dict[str, float] = {}
+        self.start()
 
     def start(self) -> None:
-        self._last_s = time.perf_counter()
+        self._last_s, self._last_cpu_s = time.perf_counter(), time.thread_time()
 
     def lap(self, name: str) -> None:
-        now_s = time.perf_counter()
+        now_s, now_cpu_s = time.perf_counter(), time.thread_time()
         self.wall_s[name] = self.wall_s.get(name, 0.0) + now_s - self._last_s
-        self._last_s = now_s
+        self.cpu_s[name] = self.cpu_s.get(name, 0.0) + now_cpu_s - self._last_cpu_s
+        self._last_s, self._last_cpu_s = now_s, now_cpu_s
 
 
 def mean_outputs(outputs: list[dict[str, torch.Tensor]]) -> dict[str, torch.Tensor]:
-    """Ensemble members' outputs averaged key by key, each over the members that predict it."""
+    """Ensemble members' outputs averaged key by key, each over the members that predict it; one member's as is."""
+    if len(outputs) == 1:
+        return outputs[0]
     keys = dict.fromkeys(key for output in outputs for key in output)
     return {key: torch.stack([output[key] for output in outputs if key in output]).mean(0) for key in keys}
 
@@ -128,13 +134,14 @@ class MetDriveAgent:
     ``last_inputs`` the batch of one the network read, ``last_outputs`` what the network returned
     (:class:`FrozenDriver`; with ``ensemble`` checkpoints, the members' mean) and ``last_result`` the
     controller's :class:`ControlResult` (desired speed, creeping, safety stop, ...). ``clock.wall_s``
-    sums the episode's wall time per part of ``act``: rig, inputs, forward, safety (rules and LiDAR box), control.
+    (and ``clock.cpu_s``) sums the episode's wall (and CPU) time per part of ``act``: rig, inputs, forward,
+    safety (rules and LiDAR box), control.
     """
 
     def __init__(self, checkpoint: str | Path, name: str = "metdrive", seed: int = 0,
                  safety: bool = True, safety_config: SafetyConfig = SafetyConfig(),
                  aim_index: float = ControllerConfig.aim_index, lidar_brake: bool = True,
-                 ensemble: tuple[str | Path, ...] = ()) -> None:
+                 ensemble: tuple[str | Path, ...] = (), backend: str = "torch") -> None:
         self.name = name
         self.checkpoint = Path(checkpoint)
         self.model, self.config, extra = load_checkpoint(self.checkpoint)
@@ -149,7 +156,12 @@ class MetDriveAgent:
                                                   steer_gain=self.spec.steer_gain)
         self.seed = seed
         self.safety, self.safety_config, self.lidar_brake = safety, safety_config, lidar_brake
-        self._drivers: list[FrozenDriver] = []  # one per member, traced on the first step's inputs
+        if backend not in ("torch", "onnxruntime"):
+            raise UserError(f"unknown backend {backend!r}: choose torch or onnxruntime")
+        self.backend = backend
+        # one driver per member: a TorchScript trace of the first step's inputs, or exported (or read) here
+        self._drivers: list[FrozenDriver | OnnxDriver] = [] if backend == "torch" else [
+            OnnxDriver(member, path) for member, path in zip(self.members, (self.checkpoint, *map(Path, ensemble)))]
         self._net: sumolib.net.Net | None = None
         self.non_finite_events = 0
         self.last_waypoints: np.ndarray | None = None

@@ -13,6 +13,7 @@ CHECKPOINT_DIR = Path(__file__).resolve().parents[2] / "checkpoints"
 DEFAULT_CHECKPOINTS = {"metdrive": "metdrive-lite.pt", "transfuser": "transfuser-lite.pt"}  # learned agents
 AGENTS = ("expert", *DEFAULT_CHECKPOINTS)
 DEFAULT_AGENT = "metdrive"  # with its shipped checkpoint
+BACKENDS = ("torch", "onnxruntime")  # a learned agent's forward (model.inference); torch is the reference
 
 
 def default_checkpoint(name: str) -> Path:
@@ -32,6 +33,7 @@ class AgentSpec:
     aim_index: float = ControllerConfig.aim_index  # where a learned agent's steering aims (control.pid)
     lidar_brake: bool = True  # a learned agent brakes for LiDAR returns along its waypoints (agents.safety)
     ensemble: tuple[Path, ...] = ()  # more checkpoints whose outputs a learned agent averages with its own
+    backend: str = "torch"  # what runs a learned agent's network: one of BACKENDS (outputs within 1e-5 of torch's)
 
 
 def make_agent(spec: AgentSpec) -> Agent:
@@ -40,8 +42,8 @@ def make_agent(spec: AgentSpec) -> Agent:
     A missing or corrupt checkpoint raises CheckpointError with one clear line.
     """
     if spec.name == "expert":
-        if spec.checkpoint is not None or spec.ensemble:
-            raise UserError("the expert agent takes no checkpoint")
+        if spec.checkpoint is not None or spec.ensemble or spec.backend != "torch":
+            raise UserError("the expert agent takes no checkpoint and no backend")
         from metdrive_sumo.agents.expert import ExpertAgent
 
         return ExpertAgent()
@@ -50,5 +52,5 @@ def make_agent(spec: AgentSpec) -> Agent:
 
         checkpoint = spec.checkpoint if spec.checkpoint is not None else default_checkpoint(spec.name)
         return MetDriveAgent(checkpoint, name=spec.name, safety=spec.safety, aim_index=spec.aim_index,
-                             lidar_brake=spec.lidar_brake, ensemble=spec.ensemble)
+                             lidar_brake=spec.lidar_brake, ensemble=spec.ensemble, backend=spec.backend)
     raise UserError(f"unknown agent {spec.name!r} (known: {', '.join(AGENTS)})")
