@@ -10,8 +10,8 @@ lite model's batch-1 forward runs about 1.6x faster than eager mode, with output
 float32 rounding (bench/bench_model.py).
 
 :class:`OnnxDriver` runs the same network under ONNX Runtime (the ``fast`` extra), about 2.5x faster
-again on the shipped checkpoint. The export (``torch.onnx.export(dynamo=True)``, a minute on this
-CPU) happens once per checkpoint: the ONNX file is kept in :func:`export_cache_dir` under the
+again on the shipped checkpoint. The export (``torch.onnx.export(dynamo=True)``, about 11 s of CPU
+time for the lite model) happens once per checkpoint: the ONNX file is kept in :func:`export_cache_dir` under the
 checkpoint's SHA-256, and is kept only if its outputs lie within ``ONNX_TOLERANCE`` of torch's on a
 fixed input.
 """
@@ -24,6 +24,7 @@ import os
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -32,6 +33,9 @@ from torch import nn
 from metdrive_sumo.atomic import atomic_write
 from metdrive_sumo.errors import UserError
 from .metdrive import METDrive
+
+if TYPE_CHECKING:
+    import onnxruntime
 
 ONNX_TOLERANCE = 1e-5  # largest |output difference| from torch an exported network may show
 EXPORT_CACHE_ENV = "METDRIVE_SUMO_CACHE"  # overrides where exported networks are kept
@@ -106,7 +110,7 @@ def fixed_inputs(model: METDrive) -> dict[str, torch.Tensor]:
             for key, shape in model.input_shapes().items()}
 
 
-def onnx_session(model: str | Path | bytes):
+def onnx_session(model: str | Path | bytes) -> onnxruntime.InferenceSession:
     """An ONNX Runtime CPU session of an ONNX file (or its bytes), one thread per torch thread of the process."""
     import onnxruntime
 
