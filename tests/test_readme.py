@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 README = Path(__file__).resolve().parents[1] / "README.md"
-SETUP = ("python3 -m venv .venv && . .venv/bin/activate && pip install torch==2.13.0 -e '.[test]' "
+SETUP = ("python3 -m venv .venv && . .venv/bin/activate && pip install torch==2.13.0 -e '.[test,fast]' "
          "&& metdrive-sumo run --net town02")
 TESTS = ". .venv/bin/activate && python -m pytest -q"  # CI runs exactly this
 WALL_CLOCK = [(re.compile(r"simulated in [\d.]+ s"), "simulated in _ s"),
