@@ -9,22 +9,20 @@ import argparse
 import os
 import sys
 from contextlib import nullcontext
+from importlib import import_module
 from importlib.metadata import version
 from pathlib import Path
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING, Callable, Sequence
 
 from rich.table import Table
 
-from metdrive_sumo.ablations.command import add_ablations_parser
 from metdrive_sumo.cli_options import (CliParser, HelpFormatter, UsageError, add_agent_options, add_command,
                                        add_route_set_options, add_traffic_options, agent_spec,
                                        port_number, positive_float)
 from metdrive_sumo.console import make_console
-from metdrive_sumo.data.live import DEFAULT_PORT as LIVE_PORT
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS
-from metdrive_sumo.training.commands import add_collect_parser, add_pipeline_parser, add_train_parser
 
 if TYPE_CHECKING:
     from metdrive_sumo.data.live import LiveServer
@@ -34,6 +32,8 @@ console = make_console()
 
 
 def _add_run_parser(commands: argparse._SubParsersAction) -> None:
+    from metdrive_sumo.data.live import DEFAULT_PORT as LIVE_PORT
+
     run = add_command(commands, "run", "drive one route and score it as the CARLA leaderboard", _run)
     run.add_argument("--net", required=True, help="town name (see `nets list`) or a .net.xml / .xodr path")
     add_agent_options(run)
@@ -119,6 +119,8 @@ def _add_worker_parser(commands: argparse._SubParsersAction) -> None:
 
 
 def _add_watch_parser(commands: argparse._SubParsersAction) -> None:
+    from metdrive_sumo.data.live import DEFAULT_PORT as LIVE_PORT
+
     watch = add_command(commands, "watch", "a live table of the runs behind a coordinator, or a running job in "
                         "Foxglove", _watch)
     watch.add_argument("--connect", default="tcp/127.0.0.1:7447", metavar="ENDPOINT", help="the coordinator")
@@ -149,16 +151,35 @@ def _add_nets_parser(commands: argparse._SubParsersAction) -> None:
     build.add_argument("names", nargs="*", help="towns to build (default: all)")
 
 
+def _elsewhere(module: str, name: str) -> Callable[[argparse._SubParsersAction], None]:
+    """The parser function `name` of `module`, imported when it is called: the training and ablation
+    commands' modules load torch, which nothing else should pay for (a job process imports this module)."""
+    def add_parser(commands: argparse._SubParsersAction) -> None:
+        getattr(import_module(module), name)(commands)
+    add_parser.__name__ = name
+    return add_parser
+
+
 SUBCOMMAND_PARSERS = (_add_run_parser, _add_eval_parser, _add_report_parser, _add_coordinator_parser,
-                      _add_worker_parser, _add_watch_parser, add_collect_parser, add_train_parser,
-                      add_pipeline_parser, add_ablations_parser, _add_render_parser, _add_nets_parser)  # one function per subcommand, in --help order
+                      _add_worker_parser, _add_watch_parser,
+                      _elsewhere("metdrive_sumo.training.commands", "add_collect_parser"),
+                      _elsewhere("metdrive_sumo.training.commands", "add_train_parser"),
+                      _elsewhere("metdrive_sumo.training.commands", "add_pipeline_parser"),
+                      _elsewhere("metdrive_sumo.ablations.command", "add_ablations_parser"),
+                      _add_render_parser, _add_nets_parser)  # one function per subcommand, in --help order
 
 
-def build_parser() -> argparse.ArgumentParser:
+def _parser_of(name: str) -> Callable[[argparse._SubParsersAction], None] | None:
+    return next((add for add in SUBCOMMAND_PARSERS if add.__name__.lstrip("_") == f"add_{name}_parser"), None)
+
+
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The command line's parser; with a known subcommand `command`, only that one's."""
     parser = CliParser(prog="metdrive-sumo", description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
     parser.add_argument("--version", action="version", version=f"%(prog)s {version('metdrive-sumo')}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=CliParser)
-    for add_parser in SUBCOMMAND_PARSERS:
+    chosen = _parser_of(command) if command else None
+    for add_parser in [chosen] if chosen else SUBCOMMAND_PARSERS:
         add_parser(commands)
     return parser
 
@@ -237,7 +258,7 @@ def _recorder(args: argparse.Namespace, agent: object, live: LiveServer | None) 
 def build_parser_for(name: str) -> argparse.ArgumentParser:
     """The parser of one subcommand (to share its options)."""
     commands = CliParser(prog="metdrive-sumo").add_subparsers(parser_class=CliParser)
-    next(add for add in SUBCOMMAND_PARSERS if add.__name__.lstrip("_") == f"add_{name}_parser")(commands)
+    _parser_of(name)(commands)
     return commands.choices[name]
 
 
@@ -355,7 +376,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     Anything else is a bug and shows its traceback."""
     args = None
     try:
-        args = build_parser().parse_args(argv)
+        argv = sys.argv[1:] if argv is None else list(argv)
+        args = build_parser(argv[0] if argv else None).parse_args(argv)
         args.handler(args)
     except UserError as error:
         print(f"error: {error}", file=sys.stderr)

@@ -1,21 +1,24 @@
 """The building blocks of `metdrive-sumo`'s parsers: the parser and help format, and the option groups
-several subcommands share (who drives, random route sets, the training recipe)."""
+several subcommands share (who drives, random route sets, the training recipe).
+
+Importing this module loads no torch (the training recipe's defaults come with the model, so they are
+read when a parser with recipe options is built): a job process spawned by the `metdrive-sumo` script
+imports the script's modules again, and the expert's job processes must not pay for torch."""
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
 from pathlib import Path
-from typing import Callable, NoReturn
+from typing import TYPE_CHECKING, Callable, NoReturn
 
 from metdrive_sumo.agents.registry import AGENTS, DEFAULT_AGENT, AgentSpec
-from metdrive_sumo.data.features import HISTORY_CONTROLS
 from metdrive_sumo.errors import UserError
-from metdrive_sumo.model.config import VARIANTS
-from metdrive_sumo.model.presets import PRESETS
-from metdrive_sumo.training.recipe import TrainRecipe
 from metdrive_sumo.world.route import ROUTE_LENGTH_FACTOR, TARGET_RULES
 from metdrive_sumo.world.traffic import DENSITIES
+
+if TYPE_CHECKING:
+    from metdrive_sumo.training.recipe import TrainRecipe
 
 
 class UsageError(UserError):
@@ -102,6 +105,11 @@ def add_route_set_options(parser: argparse.ArgumentParser, routes_help: str, rou
 def add_recipe_options(parser: argparse.ArgumentParser, with_model: bool = True) -> None:
     """The options of training.recipe.TrainRecipe (`train`, `pipeline`), each defaulting to its field;
     without `--model` where the command chooses the variants itself (`ablations`)."""
+    from metdrive_sumo.data.features import HISTORY_CONTROLS
+    from metdrive_sumo.model.config import VARIANTS
+    from metdrive_sumo.model.presets import PRESETS
+    from metdrive_sumo.training.recipe import TrainRecipe
+
     group = parser.add_argument_group("training recipe (defaults: the shipped chain's, training.recipe.TrainRecipe)")
 
     def option(flag: str, field: str, help_text: str, **kwargs: object) -> None:
@@ -142,6 +150,8 @@ def add_recipe_options(parser: argparse.ArgumentParser, with_model: bool = True)
 
 def train_recipe(args: argparse.Namespace) -> TrainRecipe:
     """The recipe a `train` or `pipeline` command line asks for (its recipe options and --seed)."""
+    from metdrive_sumo.training.recipe import TrainRecipe
+
     return TrainRecipe(**{field.name: getattr(args, field.name) for field in dataclasses.fields(TrainRecipe)
                           if hasattr(args, field.name)})
 

@@ -1,7 +1,8 @@
-"""Distributed evaluation with real processes on loopback, real zenoh and real SUMO: a worker SIGKILLed
-or SIGSTOPped mid-route, a coordinator killed and resumed, a stale attempt's result rejected, a worker
-with another checkpoint refused, and the liveliness behaviour the protocol relies on. Short routes,
-light traffic, the expert; each test on its own port."""
+"""Distributed evaluation with real processes, real zenoh and real SUMO: on loopback, a worker SIGKILLed
+or SIGSTOPped mid-route, a job stalled in its start-up, a coordinator killed and resumed, a stale
+attempt's result rejected, a worker with another checkpoint refused, and the liveliness behaviour the
+protocol relies on; across three network namespaces (`distributed.netns`, root only), a worker cut off
+mid-job. Short routes, light traffic, the expert; each test on its own port."""
 
 from __future__ import annotations
 
@@ -20,6 +21,7 @@ import zenoh
 
 from metdrive_sumo.agents.registry import default_checkpoint
 from metdrive_sumo.distributed import keys
+from metdrive_sumo.distributed.netns import NamespaceLan, NetnsError
 from metdrive_sumo.evaluation.ledger import Job, failed_record
 from metdrive_sumo.evaluation.results import record_to_json
 
@@ -228,3 +230,95 @@ def test_a_worker_with_another_checkpoint_refuses_the_run(tmp_path):
         assert not [e for e in entries(here) if e["kind"] == "claim"]
     finally:
         kill_all(coord)
+
+
+def test_an_expert_job_process_loads_no_torch():
+    # a job process spawned by the `metdrive-sumo` script imports the script's modules (metdrive_sumo.cli) again
+    done = subprocess.run([sys.executable, "-c", (
+        "import sys, metdrive_sumo.cli\n"
+        "from metdrive_sumo.agents.registry import AgentSpec\n"
+        "from metdrive_sumo.evaluation.pool import drive\n"
+        "from metdrive_sumo.evaluation.runner import RouteJob\n"
+        "record = drive(RouteJob('town02', seed=1, route_length_m=100.0, traffic='light'), AgentSpec('expert'))\n"
+        "print(record.status, 'torch' in sys.modules)")], capture_output=True, text=True, timeout=120)
+    assert done.stdout.split() == ["Completed", "False"], done.stdout + done.stderr
+
+
+def job_process(worker_process: subprocess.Popen[str]) -> int | None:
+    """The pid of a worker's job process (its child started by multiprocessing), if it runs one."""
+    for children in Path(f"/proc/{worker_process.pid}/task").glob("*/children"):
+        for pid in children.read_text().split():
+            try:
+                if b"spawn_main" in Path(f"/proc/{pid}/cmdline").read_bytes():
+                    return int(pid)
+            except OSError:
+                continue
+    return None
+
+
+def test_a_job_stalled_before_its_first_live_sample_keeps_its_lease(tmp_path):
+    suite(tmp_path, (2,))
+    coord = coordinator(tmp_path, 17516, "--lease-s", "5")
+    work = worker(tmp_path, 17516, "slow")
+    try:
+        with client(17516) as session:
+            samples = session.declare_subscriber(keys.key("*", "live", "**"), zenoh.handlers.FifoChannel(1024))
+            wait_for(lambda: job_process(work) is not None)
+            stalled = job_process(work)
+            os.kill(stalled, signal.SIGSTOP)  # still importing: no live sample yet
+            time.sleep(8.0)  # longer than the lease
+            assert samples.try_recv() is None
+            os.kill(stalled, signal.SIGCONT)
+            code, out = finish(coord)
+            assert code == 0, out
+            assert samples.try_recv() is not None
+        code, out = finish(work, 60)
+        assert code == 0, out
+        assert not [e for e in entries(tmp_path) if e["kind"] == "infra_failure"], out
+        results = one_record_per_job(tmp_path, 1)
+        assert [e["attempt"] for e in entries(tmp_path) if e["kind"] == "claim"] == [results[0]["attempt"]]
+    finally:
+        kill_all(coord, work)
+
+
+@pytest.fixture
+def lan():
+    try:
+        network = NamespaceLan(hosts=3)
+    except NetnsError as error:
+        pytest.skip(f"no network namespaces here: {error}")
+    with network:
+        yield network
+
+
+def test_a_worker_cut_off_mid_job_loses_it_to_another_and_rejoins(tmp_path, lan):
+    suite(tmp_path, (1, 2), length_m=100.0)
+    endpoint = f"tcp/{lan.address(0)}:17530"
+
+    def on(host: int, *args: str) -> subprocess.Popen[str]:
+        return subprocess.Popen(lan.command(host, [*CLI, *args]), cwd=tmp_path, stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    coord = on(0, "coordinator", "--scenario", "suite.toml", "--agent", "expert", "--out", "run", "--listen", endpoint,
+               "--lease-s", "4")
+    cut_off = on(1, "worker", "--connect", endpoint, "--spool", "spool-1")
+    other = None
+    try:
+        wait_for(lambda: len(claimed_by(tmp_path, cut_off)) == 2, 120)  # its first job done over the LAN
+        time.sleep(1.0)
+        lan.cut(1)
+        other = on(2, "worker", "--connect", endpoint, "--spool", "spool-2")
+        wait_for(lambda: claimed_by(tmp_path, other), 120)  # after the cut-off attempt's lease ran out
+        lan.restore(1)
+        code, out = finish(coord, 120)
+        assert code == 0, out
+        results = {e["job"]: e for e in one_record_per_job(tmp_path, 2)}
+        first, second = (claim["attempt"] for claim in claimed_by(tmp_path, cut_off))
+        failures = [e for e in entries(tmp_path) if e["kind"] == "infra_failure"]
+        assert [(e["attempt"], "lease" in e["reason"]) for e in failures] == [(second, True)]
+        assert results[first.rsplit("/", 1)[0]]["attempt"] == first
+        assert results[second.rsplit("/", 1)[0]]["attempt"] == claimed_by(tmp_path, other)[0]["attempt"]
+        code, out = finish(cut_off, 60)  # back on the LAN, it learns its attempt is stale and the run done
+        assert code == 0, out
+        assert f"{second}: lease lost, job dropped" in out or f"{second}: result rejected" in out, out
+    finally:
+        kill_all(coord, cut_off, *([other] if other else []))

@@ -1,10 +1,11 @@
 """`ZenohExecutor`: the run ledger's jobs handed to remote workers over zenoh (protocol: `distributed.keys`).
 
-Jobs are claimed longest route first; each claim is a ledger attempt with a lease. An attempt ends
-in one of three ways: its result arrives (``ledger.finish``; the first result of a job wins, a stale
-attempt's is rejected), its worker's liveliness token vanishes (the worker died: ``ledger.fail``), or
-its lease runs out without a renewal (the worker hangs: ``ledger.fail``). A dead or hung worker is an
-infrastructure failure and spends the job's retry budget, exactly as a dead local worker process.
+Jobs are claimed in the order given (`evaluate`: longest route first); each claim is a ledger attempt
+with a lease. An attempt ends in one of three ways: its result arrives (``ledger.finish``; the first
+result of a job wins, a stale attempt's is rejected), its liveliness token vanishes (the worker died or
+dropped a stuck job: ``ledger.fail``), or its lease runs out without a renewal (the worker hangs or is
+cut off: ``ledger.fail``). A dead or hung worker is an infrastructure failure and spends the job's
+retry budget, exactly as a dead local worker process.
 A restarted coordinator (``--resume``) starts from the ledger: finished jobs stay finished, open
 attempts of the old coordinator may still deliver their result, and every pending job is queued again.
 """
@@ -19,12 +20,12 @@ from pathlib import Path
 import zenoh
 
 from metdrive_sumo.distributed import keys
-from metdrive_sumo.evaluation.ledger import Ledger
+from metdrive_sumo.evaluation.ledger import Job, Ledger
 from metdrive_sumo.evaluation.results import record_from_json
-from metdrive_sumo.evaluation.runner import prepare
 
 LEASE_S = 30.0
-DONE_LINGER_S = 2.0  # after the last result, idle workers are told the run is done for this long
+POLL_S = 0.1  # how often leases are checked
+DONE_LINGER_S = 2.0  # after the last result, connected workers are told the run is done for at most this long
 
 
 @dataclass
@@ -38,12 +39,14 @@ class ZenohExecutor:
     _queue: list[str] = field(default_factory=list)
     _open: dict[str, tuple[str, float]] = field(default_factory=dict)  # attempt -> (job id, lease deadline)
     _tokens: dict[str, str] = field(default_factory=dict)  # liveliness token -> attempt
+    _workers: set[str] = field(default_factory=set)  # connected workers (their liveliness tokens)
     _lock: threading.Lock = field(default_factory=threading.Lock)
 
-    def run(self, ledger: Ledger) -> None:
+    def run(self, ledger: Ledger, order: list[Job] | None = None) -> None:
+        """Serve until every job has a result, handing out the pending jobs in `order` (default: the
+        ledger's), then until the connected workers have left (at most DONE_LINGER_S)."""
         self.run_id = keys.run_id(ledger.manifest)
-        lengths = {job.id: prepare(job.route).route.length_m for job in ledger.pending()}
-        self._queue = sorted(lengths, key=lambda job_id: -lengths[job_id])  # longest job first
+        self._queue = [job.id for job in (ledger.pending() if order is None else order)]
         self._ledger = ledger
         config = keys.zenoh_config(listen=self.listen, config_file=self.config_file)
         with zenoh.open(config) as session:
@@ -53,12 +56,16 @@ class ZenohExecutor:
             session.declare_queryable(run_key("renew"), self._on_renew)
             session.declare_queryable(run_key("result"), self._on_result)
             session.liveliness().declare_subscriber(keys.key(self.run_id, "attempt", "*"), self._on_token)
+            session.liveliness().declare_subscriber(keys.key(self.run_id, "worker", "*"), self._on_worker,
+                                                    history=True)
             if callable(self.on_ready):
                 self.on_ready(self.run_id)
             while len(ledger.results) < ledger.total:
-                time.sleep(0.1)
+                time.sleep(POLL_S)
                 self._expire_leases()
-            time.sleep(DONE_LINGER_S)
+            leave_s = time.monotonic() + DONE_LINGER_S  # a worker leaves once its claim is answered "done"
+            while self._workers and time.monotonic() < leave_s:
+                time.sleep(POLL_S / 4)
 
     # ---------------------------------------------------------------- queryables
     def _on_run(self, query: zenoh.Query) -> None:
@@ -108,6 +115,14 @@ class ZenohExecutor:
             self._open.pop(attempt, None)
         query.reply(query.key_expr, keys.encode({"status": "accepted" if accepted else "rejected"}))
 
+    def _on_worker(self, sample: zenoh.Sample) -> None:
+        worker = str(sample.key_expr).rsplit("/", 1)[-1]
+        with self._lock:
+            if sample.kind == zenoh.SampleKind.PUT:
+                self._workers.add(worker)
+            else:
+                self._workers.discard(worker)
+
     # ---------------------------------------------------------------- failures
     def _on_token(self, sample: zenoh.Sample) -> None:
         if sample.kind == zenoh.SampleKind.DELETE:
@@ -115,7 +130,7 @@ class ZenohExecutor:
             with self._lock:
                 attempt = self._tokens.pop(token, None)
             if attempt is not None:
-                self._end(attempt, "worker gone (its liveliness token vanished)")
+                self._end(attempt, "attempt's liveliness token vanished (worker gone or job dropped)")
 
     def _expire_leases(self) -> None:
         now = time.monotonic()

@@ -51,6 +51,7 @@ import zenoh
 PREFIX = "metdrive"
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
 QUERY_TIMEOUT_S = 3.0
+CONNECT_RETRY = {"period_init_ms": 200, "period_max_ms": 1000, "period_increase_factor": 2}  # zenoh's: 1 s to 4 s
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.\-/]")
 
 
@@ -105,6 +106,7 @@ def zenoh_config(*, listen: str | None = None, connect: str | None = None, confi
         config.insert_json5("connect/endpoints", json.dumps([connect]))
         timeout_ms = -1 if connect_timeout_s is None else int(connect_timeout_s * 1000)
         config.insert_json5("connect/timeout_ms", str(timeout_ms))  # wait for a router that is not up yet
+        config.insert_json5("connect/retry", json.dumps(CONNECT_RETRY))
     return config
 
 

@@ -2,7 +2,9 @@
 
 Each of `slots` threads claims a job, holds a liveliness token for the attempt, runs the job in a
 process of its own (`pool.start_job_process`, as local evaluation does), renews the attempt's lease
-while the job process shows signs of life (a live sample within the lease; none yet while it loads), and delivers the result: written to
+while the job process shows signs of life (a live sample within the lease, or, before its first one,
+a start-up shorter than STARTUP_S: loading torch and a checkpoint on a busy machine takes a while) and
+kills it when it shows none (its job then goes back to the queue), and delivers the result: written to
 the spool folder first, sent by get until the coordinator acknowledges it ("accepted", or
 "rejected" for an attempt that lost its lease or a job that already has a result), then deleted.
 Results left in the spool by an earlier worker are delivered first. A worker whose checkpoint or
@@ -27,7 +29,8 @@ from metdrive_sumo.evaluation.ledger import Job, agent_from_json, file_sha256, s
 from metdrive_sumo.agents.registry import default_checkpoint
 from metdrive_sumo.evaluation.pool import STOP_GRACE_S, start_job_process
 
-IDLE_POLL_S = 0.5
+IDLE_POLL_S = 0.2  # between claims while every job is handed out, and between result deliveries
+STARTUP_S = 300.0  # a job process that sends no live sample for this long after its start is stuck
 DEFAULT_SPOOL = Path.home() / ".cache" / "metdrive-sumo" / "worker-spool"
 
 
@@ -107,9 +110,10 @@ class Worker:
                                                          "key": keys.key(self.run, "frames", self.name, job.id)}
             process, conn = start_job_process(self.context, job, self.info_agent, self.live_hz, frames)
             self.log(f"{attempt}: started ({job.route.net}, seed {job.route.seed})")
-            heard_s, renewed_s = None, time.monotonic()  # heard_s: the job process's last sample
-            record, lost = None, False
-            while record is None and not lost:
+            started_s = renewed_s = time.monotonic()
+            heard_s = None  # when the job process's last sample arrived
+            record, lost, stuck = None, False, False
+            while record is None and not lost and not stuck:
                 if conn.poll(0.1):
                     try:
                         message = conn.recv()
@@ -125,8 +129,10 @@ class Worker:
                         record = message
                 elif not process.is_alive():
                     break
-                quiet_s = 0.0 if heard_s is None else time.monotonic() - heard_s  # still loading: not stuck
-                if time.monotonic() - renewed_s > lease_s / 3 and quiet_s < lease_s:
+                now_s = time.monotonic()
+                quiet_s, allowed_s = (now_s - started_s, STARTUP_S) if heard_s is None else (now_s - heard_s, lease_s)
+                stuck = quiet_s > allowed_s
+                if not stuck and now_s - renewed_s > lease_s / 3:
                     reply = keys.query(self.session, keys.key(self.run, "renew"), {"attempt": attempt})
                     renewed_s, lost = time.monotonic(), reply is not None and not reply.get("ok")
             if record is None:
@@ -136,7 +142,8 @@ class Worker:
                 process.kill()
             conn.close()
             if record is None:
-                self.log(f"{attempt}: {'lease lost, job dropped' if lost else 'job process died, no result'}")
+                self.log(f"{attempt}: " + ("lease lost, job dropped" if lost else "job process stuck, killed"
+                                            if stuck else "job process died, no result"))
                 return  # leaving the token's scope tells the coordinator
             path = self.spool / f"{self.run}-{keys.attempt_token(attempt)}.json"
             part = path.with_name(f".{path.name}.part")

@@ -35,8 +35,9 @@ STOP_GRACE_S = 3.0  # a terminated worker gets this long before it is killed
 class Executor(Protocol):
     """Runs a ledger's pending jobs until each has a result."""
 
-    def run(self, ledger: Ledger) -> None:
-        """Return once every job has a result; a KeyboardInterrupt stops the workers and propagates."""
+    def run(self, ledger: Ledger, order: list[Job] | None = None) -> None:
+        """Return once every job has a result, handing out the pending jobs in `order` (default: the
+        ledger's); a KeyboardInterrupt stops the workers and propagates."""
 
 
 def drive(route: RouteJob, agent: AgentSpec, callbacks: list[Callback] = (),
@@ -88,9 +89,9 @@ class LocalPool:
         if self.workers < 1:
             raise UserError(f"workers must be >= 1, got {self.workers}")
 
-    def run(self, ledger: Ledger) -> None:
+    def run(self, ledger: Ledger, order: list[Job] | None = None) -> None:
         context = multiprocessing.get_context("spawn")
-        queue, running = deque(ledger.pending()), {}
+        queue, running = deque(ledger.pending() if order is None else order), {}
         try:
             while queue or running:
                 while queue and len(running) < self.workers:

@@ -18,6 +18,7 @@ from metdrive_sumo.atomic import write_text_atomic
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.runner import RouteJob, prepare
 from metdrive_sumo.evaluation.suite import net_label
+from metdrive_sumo.types import Route
 
 
 def leaderboard_route_id(route_id: str) -> str:
@@ -25,8 +26,9 @@ def leaderboard_route_id(route_id: str) -> str:
     return "".join(c for c in route_id if c.isdigit())
 
 
-def route_xml(jobs: Sequence[RouteJob]) -> str:
-    """The route file's text; each job's route is planned (as `eval` plans it) for its waypoints."""
+def route_xml(jobs: Sequence[RouteJob], plans: Sequence[Route] | None = None) -> str:
+    """The route file's text; the waypoints are those of each job's planned route (`plans`, in the jobs'
+    order; default: planned here, as `eval` plans it)."""
     ids = [leaderboard_route_id(job.route_id) for job in jobs]
     for job, route_id in zip(jobs, ids):
         if not route_id:
@@ -36,8 +38,7 @@ def route_xml(jobs: Sequence[RouteJob]) -> str:
             raise UserError(f"route ids {clash} share the digits {route_id!r}: a leaderboard route file "
                              "cannot tell them apart")
     root = ET.Element("routes")
-    for job, route_id in zip(jobs, ids):
-        route = prepare(job).route
+    for job, route_id, route in zip(jobs, ids, plans or [prepare(job).route for job in jobs]):
         element = ET.SubElement(root, "route", id=route_id, town=net_label(job.net))
         for (x_m, y_m), index in zip(route.target_xy_m.tolist(), route.target_point_index.tolist()):
             yaw_deg = math.degrees(float(route.heading_rad[index]))
@@ -47,6 +48,6 @@ def route_xml(jobs: Sequence[RouteJob]) -> str:
     return "<?xml version='1.0' encoding='UTF-8'?>\n" + ET.tostring(root, encoding="unicode") + "\n"
 
 
-def write_route_xml(jobs: Sequence[RouteJob], path: Path) -> None:
-    """Write the leaderboard route file of ``jobs`` atomically."""
-    write_text_atomic(path, route_xml(jobs))
+def write_route_xml(jobs: Sequence[RouteJob], path: Path, plans: Sequence[Route] | None = None) -> None:
+    """Write the leaderboard route file of ``jobs`` (planned as `plans`) atomically."""
+    write_text_atomic(path, route_xml(jobs, plans))

@@ -1,8 +1,9 @@
 """A suite of routes × repetitions, evaluated on a run ledger: checked up front, resumable, interruptible.
 
 `evaluate` checks everything (options, routes, agent, the run folder) before any route runs,
-writes the manifest, then lets an executor (default: `pool.LocalPool`) drive the pending jobs while
-the leaderboard files are derived after every result. Ctrl-C stops within seconds and says what is
+writes the manifest, then lets an executor (default: `pool.LocalPool`) drive the pending jobs, longest
+route first (the shortest makespan on several workers), while the leaderboard files are derived after
+every result. Each route is planned once here. Ctrl-C stops within seconds and says what is
 done; `resume=True` continues a stopped run and reruns nothing that finished. The folder's files
 are described in `evaluation.ledger`.
 """
@@ -23,6 +24,7 @@ from metdrive_sumo.evaluation.pool import Executor, LocalPool
 from metdrive_sumo.evaluation.results import write_text_atomic
 from metdrive_sumo.evaluation.runner import MAX_SEED, RouteJob, prepare
 from metdrive_sumo.evaluation.scoring import RouteRecord, global_record
+from metdrive_sumo.types import Route
 from metdrive_sumo.evaluation.suite_progress import SuiteProgress
 
 INFRA_RETRIES = 2  # a job whose worker dies is retried this many times, then recorded as crashed
@@ -98,27 +100,29 @@ def evaluate(routes: list[RouteJob], suite_name: str, agent: AgentSpec, out_dir:
     executor = executor or LocalPool(workers)
     jobs = suite_jobs(routes, group, repetitions)
     make_agent(agent)  # a bad agent or checkpoint fails here
-    for route in routes:
-        prepare(route)  # every route must plan
+    plans = {(group(route), route.route_id): prepare(route).route for route in routes}  # every route must plan
     manifest = build_manifest(suite_name, jobs, agent, repetitions, TRAFFIC_SEED_RULE, INFRA_RETRIES, command)
     ledger = Ledger.start(out_dir, manifest, resume)
-    _write_route_files(routes, group, out_dir)
+    _write_route_files(routes, group, plans, out_dir)
+    length_m = {job.id: plans[job.group, job.route.route_id].length_m for job in jobs}
     try:
-        return _drive(ledger, executor, console)
+        return _drive(ledger, executor, sorted(ledger.pending(), key=lambda job: -length_m[job.id]), console)
     finally:
         ledger.close()
 
 
-def _write_route_files(routes: list[RouteJob], group: Callable[[RouteJob], str], out_dir: Path) -> None:
+def _write_route_files(routes: list[RouteJob], group: Callable[[RouteJob], str],
+                       plans: dict[tuple[str, str], Route], out_dir: Path) -> None:
     """A leaderboard route file (routes.xml) beside each group's results file, for tools written for
     the CARLA leaderboard (carla_garage's result parser)."""
     from metdrive_sumo.evaluation.route_xml import write_route_xml
 
     for name in dict.fromkeys(map(group, routes)):
-        write_route_xml([route for route in routes if group(route) == name], out_dir / name / "routes.xml")
+        mine = [route for route in routes if group(route) == name]
+        write_route_xml(mine, out_dir / name / "routes.xml", [plans[name, route.route_id] for route in mine])
 
 
-def _drive(ledger: Ledger, executor: Executor, console: Console) -> SuiteOutcome:
+def _drive(ledger: Ledger, executor: Executor, order: list[Job], console: Console) -> SuiteOutcome:
     done_before = len(ledger.results)
     if done_before:
         console.print(f"resuming {ledger.run_dir}: {done_before} of {ledger.total} jobs done, "
@@ -133,7 +137,7 @@ def _drive(ledger: Ledger, executor: Executor, console: Console) -> SuiteOutcome
     ledger.subscribe(progress.on_entry)
     try:
         with progress:
-            executor.run(ledger)
+            executor.run(ledger, order)
     except KeyboardInterrupt:
         ledger.close()
         on_disk = Ledger.open(ledger.run_dir)  # the truth, should the interrupt have come amid an entry
