@@ -1,12 +1,19 @@
-"""Distributed evaluation on loopback: the SIGKILL loop, 1 against 2 workers, and the protocol's cost.
+"""Distributed evaluation: 1 against 2 workers, the protocol's cost, and the SIGKILL / partition trials.
 
-    nice -n 10 python bench/bench_distributed.py --trials 10 --out DATA_DIR/bench-distributed
+    python bench/bench_distributed.py --routes 6 --length-m 500 --traffic dense --trials 0 --out DATA_DIR/ratio
+    nice -n 10 python bench/bench_distributed.py --trials 10 --out DATA_DIR/kill
+    nice -n 10 python bench/bench_distributed.py --netns --trials 10 --out DATA_DIR/netns   (root)
 
-1. A run of the suite by ``eval --workers 1`` (the bare cost) and by a coordinator with one worker:
-   their wall-time ratio is the protocol's cost (claims, leases, live samples, acknowledged results).
-2. The same suite with two workers: the speed-up over one worker.
-3. `--trials` runs with two workers where one is SIGKILLed two seconds after its first claim: each must
-   end with exactly one record per job, equal (status, scores, infractions) to the run without kills.
+1. The suite run `--repeats` times each, interleaved, by ``eval --workers 1`` (the bare cost), by a
+   coordinator with one worker and with two (on loopback; with `--netns` each on its own host of a
+   namespace LAN): the median wall times give the protocol's cost (1 worker against eval) and the
+   speed-up of 2 workers over 1. Every run must give the same records (the same jobs, the same seeds).
+2. `--trials` runs with two workers where, two seconds after its first claim, one worker's process
+   group is SIGKILLed, or with `--netns` every second trial its host's link is cut (and restored once
+   its job was handed out again). Each must end with exactly one record per job, equal (status,
+   scores, infractions) to the run without faults.
+
+Processes are started through the installed ``metdrive-sumo`` script, as a user starts them.
 """
 
 from __future__ import annotations
@@ -14,25 +21,25 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import signal
+import statistics
 import subprocess
 import sys
 import time
+from contextlib import nullcontext
 from pathlib import Path
 
-CLI = [sys.executable, "-c", "import sys; from metdrive_sumo.cli import main; sys.exit(main())"]
-TIMEOUT_S = 900
+from metdrive_sumo.distributed.netns import NamespaceLan
+
+SCRIPT = shutil.which("metdrive-sumo") or str(Path(sys.executable).with_name("metdrive-sumo"))
+TIMEOUT_S = 1800
 
 
-def write_suite(folder: Path, seeds: list[int], length_m: float) -> None:
+def write_suite(folder: Path, seeds: list[int], length_m: float, traffic: str) -> None:
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "suite.toml").write_text("traffic = 'light'\n" + "".join(
+    (folder / "suite.toml").write_text(f"traffic = '{traffic}'\n" + "".join(
         f"[[route]]\nnet = 'town02'\nseed = {seed}\nlength_m = {length_m}\n" for seed in seeds))
-
-
-def start(folder: Path, *args: str) -> subprocess.Popen[str]:
-    return subprocess.Popen([*CLI, *args], cwd=folder, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
 
 
 def records(folder: Path) -> dict[str, dict]:
@@ -45,20 +52,47 @@ def records(folder: Path) -> dict[str, dict]:
             for e in results}
 
 
-def distributed(folder: Path, port: int, workers: int, kill_after_s: float | None = None) -> float:
-    """Wall seconds of a coordinator with `workers` workers (one SIGKILLed `kill_after_s` after its claim)."""
+class Hosts:
+    """Where processes run: all on loopback, or host i of a namespace LAN (0: the coordinator's)."""
+
+    def __init__(self, lan: NamespaceLan | None, port: int) -> None:
+        self.lan, self.port = lan, port
+
+    @property
+    def endpoint(self) -> str:
+        return f"tcp/{self.lan.address(0) if self.lan else '127.0.0.1'}:{self.port}"
+
+    def start(self, host: int, folder: Path, *args: str) -> subprocess.Popen[str]:
+        argv = [SCRIPT, *args]
+        return subprocess.Popen(self.lan.command(host, argv) if self.lan else argv, cwd=folder,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+
+
+def ledger_text(folder: Path) -> str:
+    path = folder / "run" / "ledger.jsonl"
+    return path.read_text() if path.exists() else ""
+
+
+def distributed(folder: Path, hosts: Hosts, workers: int, fault: str | None = None) -> float:
+    """Wall seconds of a coordinator with `workers` workers; `fault` ("kill" or "cut") hits the first
+    worker 2 s after its first claim."""
     started_s = time.perf_counter()
-    coordinator = start(folder, "coordinator", "--scenario", "suite.toml", "--agent", "expert", "--out", "run",
-                        "--listen", f"tcp/127.0.0.1:{port}")
-    pool = [start(folder, "worker", "--connect", f"tcp/127.0.0.1:{port}", "--spool", f"spool{i}")
+    coordinator = hosts.start(0, folder, "coordinator", "--scenario", "suite.toml", "--agent", "expert", "--out",
+                              "run", "--listen", hosts.endpoint)
+    pool = [hosts.start(1 + i, folder, "worker", "--connect", hosts.endpoint, "--spool", f"spool{i}")
             for i in range(workers)]
     try:
-        if kill_after_s is not None:
-            ledger = folder / "run" / "ledger.jsonl"
-            while not (ledger.exists() and f"-{pool[0].pid}\"" in ledger.read_text()):
+        if fault is not None:
+            while f"-{pool[0].pid}\"" not in ledger_text(folder):
                 time.sleep(0.1)
-            time.sleep(kill_after_s)
-            os.killpg(pool[0].pid, signal.SIGKILL)
+            time.sleep(2.0)
+            if fault == "kill":
+                os.killpg(pool[0].pid, signal.SIGKILL)
+            else:
+                hosts.lan.cut(1)
+                while '"infra_failure"' not in ledger_text(folder):
+                    time.sleep(0.1)
+                hosts.lan.restore(1)
         assert coordinator.wait(timeout=TIMEOUT_S) == 0, f"coordinator failed in {folder}"
         return time.perf_counter() - started_s
     finally:
@@ -71,41 +105,59 @@ def distributed(folder: Path, port: int, workers: int, kill_after_s: float | Non
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, required=True, help="a new folder for the runs")
-    parser.add_argument("--trials", type=int, default=10)
-    parser.add_argument("--routes", type=int, default=4, help="routes of the suite (town02, light traffic)")
+    parser.add_argument("--routes", type=int, default=4, help="routes of the suite (town02), seeds 1..N")
     parser.add_argument("--length-m", type=float, default=200.0)
+    parser.add_argument("--traffic", default="light", choices=("empty", "light", "dense"))
+    parser.add_argument("--repeats", type=int, default=1, choices=range(1, 100), metavar="N",
+                        help="runs of each configuration for the timings (the first is the trials' reference)")
+    parser.add_argument("--trials", type=int, default=10)
+    parser.add_argument("--netns", action="store_true", help="coordinator and workers on hosts of a namespace LAN")
     parser.add_argument("--port", type=int, default=17600)
     args = parser.parse_args()
     seeds = list(range(1, args.routes + 1))
-
-    local = args.out / "local-1"
-    write_suite(local, seeds, args.length_m)
-    started_s = time.perf_counter()
-    subprocess.run([*CLI, "eval", "--scenario", "suite.toml", "--agent", "expert", "--workers", "1", "--out", "run"],
-                   cwd=local, check=True, capture_output=True, timeout=TIMEOUT_S)
-    local_s = time.perf_counter() - started_s
-    walls = {}
-    for workers in (1, 2):
-        folder = args.out / f"zenoh-{workers}"
-        write_suite(folder, seeds, args.length_m)
-        walls[workers] = distributed(folder, args.port + workers, workers)
-    reference = records(local)
-    assert records(args.out / "zenoh-1") == reference == records(args.out / "zenoh-2"), "results differ"
-    print(f"suite: {args.routes} routes of {args.length_m:.0f} m on town02, light traffic, expert")
-    print(f"eval --workers 1: {local_s:.1f} s; coordinator + 1 worker: {walls[1]:.1f} s "
-          f"(protocol cost {100 * (walls[1] - local_s) / local_s:+.1f}% of the bare wall time)")
-    print(f"coordinator + 2 workers: {walls[2]:.1f} s, speed-up over 1 worker {walls[1] / walls[2]:.2f}x")
-    equal = 0
-    for trial in range(args.trials):
-        folder = args.out / f"kill-{trial}"
-        write_suite(folder, seeds, args.length_m)
-        wall_s = distributed(folder, args.port + 10 + trial, 2, kill_after_s=2.0)
-        same = records(folder) == reference
-        equal += same
-        failures = sum('"infra_failure"' in line for line in (folder / "run" / "ledger.jsonl").read_text().splitlines())
-        print(f"trial {trial}: one record per job, {'equal to' if same else 'DIFFERENT from'} the run without "
-              f"kills, {failures} infrastructure failure(s), {wall_s:.1f} s", flush=True)
-    print(f"{equal} of {args.trials} trials: every job exactly one record, results equal to the run without kills")
+    print(f"suite: {args.routes} routes of {args.length_m:.0f} m on town02, {args.traffic} traffic, expert; "
+          f"{'a namespace LAN' if args.netns else 'loopback'}; load average {os.getloadavg()[0]:.2f}", flush=True)
+    with NamespaceLan(hosts=3) if args.netns else nullcontext() as lan:
+        hosts = Hosts(lan, args.port)
+        walls: dict[str, list[float]] = {"eval": [], "1": [], "2": []}
+        reference = None
+        for repeat in range(args.repeats):
+            for config in walls:
+                folder = args.out / f"{config}-{repeat}"
+                write_suite(folder, seeds, args.length_m, args.traffic)
+                if config == "eval":
+                    started_s = time.perf_counter()
+                    subprocess.run([SCRIPT, "eval", "--scenario", "suite.toml", "--agent", "expert", "--workers", "1",
+                                    "--out", "run"], cwd=folder, check=True, capture_output=True, timeout=TIMEOUT_S)
+                    walls[config].append(time.perf_counter() - started_s)
+                else:
+                    hosts.port += 1
+                    walls[config].append(distributed(folder, hosts, int(config)))
+                reference = reference or records(folder)
+                assert records(folder) == reference, f"{folder}: other records than the first run's"
+                print(f"  {config:>4}: {walls[config][-1]:.1f} s", flush=True)
+        bare, one, two = (statistics.median(walls[config]) for config in walls)
+        print(f"eval --workers 1: {bare:.1f} s; coordinator + 1 worker: {one:.1f} s "
+              f"(protocol cost {100 * (one - bare) / bare:+.1f}% of the bare wall time)")
+        print(f"coordinator + 2 workers: {two:.1f} s, speed-up over 1 worker {one / two:.2f}x "
+              f"(medians of {args.repeats}); every run the same records; load average now "
+              f"{os.getloadavg()[0]:.2f}", flush=True)
+        equal = 0
+        for trial in range(args.trials):
+            fault = "cut" if args.netns and trial % 2 else "kill"
+            folder = args.out / f"{fault}-{trial}"
+            write_suite(folder, seeds, args.length_m, args.traffic)
+            hosts.port += 1
+            wall_s = distributed(folder, hosts, 2, fault)
+            same = records(folder) == reference
+            equal += same
+            reasons = [json.loads(line)["reason"] for line in ledger_text(folder).splitlines()
+                       if '"infra_failure"' in line]
+            print(f"trial {trial} ({fault}): one record per job, {'equal to' if same else 'DIFFERENT from'} the "
+                  f"run without faults; infrastructure failures: {reasons}; {wall_s:.1f} s", flush=True)
+        if args.trials:
+            print(f"{equal} of {args.trials} trials: every job exactly one record, results equal to the run "
+                  f"without faults")
 
 
 if __name__ == "__main__":
