@@ -27,6 +27,7 @@ from metdrive_sumo.sensors.rig import SENSOR_PRESETS
 if TYPE_CHECKING:
     from metdrive_sumo.data.live import LiveServer
     from metdrive_sumo.data.recorder import Recorder
+    from metdrive_sumo.training.recipe import TrainRecipe
 
 console = make_console()
 

@@ -153,12 +153,16 @@ class Worker:
             self.driven += 1
 
     def _deliver(self, path: Path) -> None:
-        """Send a spooled result until the coordinator answers, then drop it from the spool."""
-        result = json.loads(path.read_text())
+        """Send a spooled result until the coordinator answers, then drop it from the spool (unless another
+        worker sharing the spool folder has delivered it already)."""
+        try:
+            result = json.loads(path.read_text())
+        except FileNotFoundError:
+            return
         while (reply := keys.query(self.session, keys.key(self.run, "result"), result)) is None:
             time.sleep(IDLE_POLL_S)
         self.log(f"{result['attempt']}: result {reply['status']}")
-        path.unlink()
+        path.unlink(missing_ok=True)
 
 
 def work_for_runs(session: zenoh.Session, worker: Worker, forever: bool = False) -> None:

@@ -24,8 +24,8 @@ from metdrive_sumo.evaluation.pool import Executor, LocalPool
 from metdrive_sumo.evaluation.results import write_text_atomic
 from metdrive_sumo.evaluation.runner import MAX_SEED, RouteJob, prepare
 from metdrive_sumo.evaluation.scoring import RouteRecord, global_record
-from metdrive_sumo.types import Route
 from metdrive_sumo.evaluation.suite_progress import SuiteProgress
+from metdrive_sumo.types import Route
 
 INFRA_RETRIES = 2  # a job whose worker dies is retried this many times, then recorded as crashed
 TRAFFIC_SEED_RULE = "repetition 0: the route's seed; repetition r > 0: numpy SeedSequence([seed, r]) mod 2^31"
