@@ -30,8 +30,6 @@ import time
 from contextlib import nullcontext
 from pathlib import Path
 
-from metdrive_sumo.distributed.netns import NamespaceLan
-
 SCRIPT = shutil.which("metdrive-sumo") or str(Path(sys.executable).with_name("metdrive-sumo"))
 TIMEOUT_S = 1800
 
@@ -53,9 +51,10 @@ def records(folder: Path) -> dict[str, dict]:
 
 
 class Hosts:
-    """Where processes run: all on loopback, or host i of a namespace LAN (0: the coordinator's)."""
+    """Where processes run: all on loopback, or host i of a namespace LAN (`distributed.netns`; 0: the
+    coordinator's)."""
 
-    def __init__(self, lan: NamespaceLan | None, port: int) -> None:
+    def __init__(self, lan: object | None, port: int) -> None:
         self.lan, self.port = lan, port
 
     @property
@@ -117,6 +116,8 @@ def main() -> None:
     seeds = list(range(1, args.routes + 1))
     print(f"suite: {args.routes} routes of {args.length_m:.0f} m on town02, {args.traffic} traffic, expert; "
           f"{'a namespace LAN' if args.netns else 'loopback'}; load average {os.getloadavg()[0]:.2f}", flush=True)
+    if args.netns:
+        from metdrive_sumo.distributed.netns import NamespaceLan
     with NamespaceLan(hosts=3) if args.netns else nullcontext() as lan:
         hosts = Hosts(lan, args.port)
         walls: dict[str, list[float]] = {"eval": [], "1": [], "2": []}
