@@ -162,7 +162,7 @@ def test_a_sigstopped_worker_loses_its_job_after_the_lease(tmp_path):
 
 def test_a_stale_attempts_result_is_rejected_and_the_first_result_wins(tmp_path):
     suite(tmp_path, (1,))
-    coord = coordinator(tmp_path, 17513, "--lease-s", "1.5")
+    coord = coordinator(tmp_path, 17513, "--lease-s", "3")
     try:
         with client(17513) as session:
             info = None
@@ -171,6 +171,7 @@ def test_a_stale_attempts_result_is_rejected_and_the_first_result_wins(tmp_path)
                 info = keys.decode(replies[0].ok.payload) if replies else None
                 assert coord.poll() is None
             run = info["run"]
+            as_worker = session.liveliness().declare_token(keys.key(run, "worker", "test"))  # served until it leaves
             claim = keys.query(session, keys.key(run, "claim"), {"worker": "test"})
             job = Job.from_json(claim["job"])
             record = record_to_json(failed_record(job.route, "Failed - Agent crashed (test)"))
@@ -184,6 +185,7 @@ def test_a_stale_attempts_result_is_rejected_and_the_first_result_wins(tmp_path)
             assert keys.query(session, keys.key(run, "result"), answer) == {"status": "rejected"}
             assert keys.query(session, keys.key(run, "claim"), {"worker": "test"}) == {"done": True}
             assert keys.query(session, keys.key("other-run", "claim"), {"worker": "test"}, 0.5) is None
+            as_worker.undeclare()  # the coordinator leaves once its workers have
         code, out = finish(coord)
         assert code == 0, out
         assert [e["attempt"] for e in entries(tmp_path) if e["kind"] == "result"] == [fresh["attempt"]]

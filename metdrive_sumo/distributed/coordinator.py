@@ -40,6 +40,7 @@ class ZenohExecutor:
     _open: dict[str, tuple[str, float]] = field(default_factory=dict)  # attempt -> (job id, lease deadline)
     _tokens: dict[str, str] = field(default_factory=dict)  # liveliness token -> attempt
     _workers: set[str] = field(default_factory=set)  # connected workers (their liveliness tokens)
+    _replying: int = 0  # result queries being answered (the last one's reply must go out before the end)
     _lock: threading.Lock = field(default_factory=threading.Lock)
 
     def run(self, ledger: Ledger, order: list[Job] | None = None) -> None:
@@ -60,7 +61,7 @@ class ZenohExecutor:
                                                     history=True)
             if callable(self.on_ready):
                 self.on_ready(self.run_id)
-            while len(ledger.results) < ledger.total:
+            while len(ledger.results) < ledger.total or self._replying:
                 time.sleep(POLL_S)
                 self._expire_leases()
             leave_s = time.monotonic() + DONE_LINGER_S  # a worker leaves once its claim is answered "done"
@@ -104,6 +105,15 @@ class ZenohExecutor:
         query.reply(query.key_expr, keys.encode({"ok": ok}))
 
     def _on_result(self, query: zenoh.Query) -> None:
+        with self._lock:
+            self._replying += 1
+        try:
+            self._answer_result(query)
+        finally:
+            with self._lock:
+                self._replying -= 1
+
+    def _answer_result(self, query: zenoh.Query) -> None:
         request = keys.decode(query.payload)
         job_id, attempt = str(request.get("job")), str(request.get("attempt"))
         try:
