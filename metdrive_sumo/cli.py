@@ -129,7 +129,8 @@ def _add_watch_parser(commands: argparse._SubParsersAction) -> None:
                        "channels of --record) on a loopback Foxglove WebSocket server, following its worker's jobs")
     chosen = watch.add_mutually_exclusive_group()
     chosen.add_argument("--job", metavar="JOB_ID", help="this running job, until it ends (default: the first to run)")
-    chosen.add_argument("--worker", metavar="WORKER", help="this worker's jobs, one after another (default: the worker of the first job to run)")
+    chosen.add_argument("--worker", metavar="WORKER",
+                        help="this worker's jobs, one after another (default: the worker of the first job to run)")
     watch.add_argument("--foxglove-port", type=port_number, default=LIVE_PORT, metavar="PORT",
                        help="port of --foxglove; 0 picks a free one")
     _add_zenoh_options(watch)
