@@ -44,8 +44,8 @@ def cut_mcap(source: Path, target: Path, start_s: float, end_s: float, note: dic
                 writer.add_metadata(metadata.name, dict(metadata.metadata))
             writer.add_metadata("clip", {"start_s": f"{start_s:.3f}", "end_s": f"{end_s:.3f}",
                                          "source": source.name, **(note or {})})
-            for _, channel, message in reader.iter_messages(start_time=round(start_s * 1e9),
-                                                            end_time=round(end_s * 1e9) + 1):
+            for _, channel, message in reader.iter_messages(starting_at=round(start_s * 1e9),
+                                                            ending_at=round(end_s * 1e9)):
                 writer.add_message(channel_ids[channel.id], message.log_time, message.data, message.publish_time,
                                    message.sequence)
                 count += 1
