@@ -52,7 +52,5 @@ def _ablations(args: argparse.Namespace) -> None:
                         route_length_m=args.route_length, traffic=args.traffic, collect_seed=args.collect_seed,
                         dagger_rounds=args.dagger_rounds, dagger_epochs=args.dagger_epochs, dagger_lr=args.dagger_lr,
                         recipe=train_recipe(args), expert=args.expert)
-    console = make_console()
-    tables = run_ablations(plan, workers=args.workers, threads=args.threads, console=console,
-                           command="metdrive-sumo " + " ".join(sys.argv[1:]))
-    console.print(f"tables: {tables}")
+    run_ablations(plan, workers=args.workers, threads=args.threads, console=make_console(),
+                  command="metdrive-sumo " + " ".join(sys.argv[1:]))  # it prints where the tables are

@@ -15,10 +15,9 @@ from pathlib import Path
 from rich.console import Console
 
 from metdrive_sumo.ablations.plan import AblationPlan, TrainingRun
-from metdrive_sumo.ablations.tables import write_tables
+from metdrive_sumo.ablations.tables import finished_jobs, write_tables
 from metdrive_sumo.agents.registry import AgentSpec
 from metdrive_sumo.data.collect import PerturbationConfig, TakeoverConfig, collect, episode_path
-from metdrive_sumo.evaluation.ledger import Ledger
 from metdrive_sumo.evaluation.runner import RouteJob
 from metdrive_sumo.evaluation.scenario import load_scenario
 from metdrive_sumo.evaluation.suite import evaluate, random_route_jobs, summary_rows, write_summary
@@ -26,8 +25,9 @@ from metdrive_sumo.training.commands import DAGGER_SEED_STRIDE
 from metdrive_sumo.training.recipe import TrainRecipe
 
 
-def run_ablations(plan: AblationPlan, *, workers: int, threads: int | None, console: Console, command: str) -> Path:
-    """Every stage of ``plan`` not finished yet; the path of the tables."""
+def run_ablations(plan: AblationPlan, *, workers: int, threads: int | None, console: Console,
+                  command: str) -> Path | None:
+    """Every stage of ``plan`` not finished yet; the path of the tables (None if no evaluation finished)."""
     plan.check_folder()
     routes = load_scenario(plan.scenario)  # a broken suite fails before any work
     expert_jobs = random_route_jobs(plan.collect_nets, plan.collect_routes, plan.route_length_m, plan.traffic,
@@ -40,7 +40,7 @@ def run_ablations(plan: AblationPlan, *, workers: int, threads: int | None, cons
         for round_number in range(1, plan.dagger_rounds + 1):
             best = _dagger_round(plan, run, round_number, best, workers, threads, console)
         _evaluate(routes, AgentSpec(run.agent, checkpoint=best), run.folder / "suite", plan, workers, console, command)
-    return plan.out / "tables.md"
+    return write_tables(plan, console)
 
 
 def _collect_missing(jobs: list[RouteJob], out: Path, takeover: TakeoverConfig | None, workers: int,
@@ -91,18 +91,13 @@ def _dagger_round(plan: AblationPlan, run: TrainingRun, round_number: int, best:
 
 def _evaluate(routes: list[RouteJob], agent: AgentSpec, folder: Path, plan: AblationPlan, workers: int,
               console: Console, command: str) -> None:
-    if (folder / "manifest.json").exists():
-        ledger = Ledger.open(folder)
-        ledger.close()
-        if len(ledger.results) == ledger.total:
-            console.print(f"{folder.relative_to(plan.out)}: evaluated ({ledger.total} jobs)")
-            write_tables(plan, console)
-            return
-        resume = True
-    else:
-        resume = False
-    console.print(f"{folder.relative_to(plan.out)}: evaluating {agent.name} on {plan.scenario.name}")
+    """Evaluate (or continue evaluating) one checkpoint on the suite; the tables follow each new evaluation."""
+    where = folder.relative_to(plan.out)
+    if (jobs := finished_jobs(folder)) is not None:
+        console.print(f"{where}: evaluated ({jobs} jobs)")
+        return
+    console.print(f"{where}: evaluating {agent.name} on {plan.scenario.name}")
     outcome = evaluate(routes, plan.scenario.stem, agent, folder, group=lambda route: plan.scenario.stem,
-                       workers=workers, resume=resume, console=console, command=command)
+                       workers=workers, resume=(folder / "manifest.json").exists(), console=console, command=command)
     write_summary(folder / "summary.md", command, summary_rows(outcome.ledger))
     write_tables(plan, console)

@@ -15,19 +15,20 @@ TABLE_TITLES = {"I": "Table I: METDrive against TransFuser(++)", "II": "Table II
                 "III": "Table III: ego-state sequences without decomposition"}
 
 
-def _finished(folder: Path) -> bool:
+def finished_jobs(folder: Path) -> int | None:
+    """The number of jobs of the finished evaluation in ``folder``; None while one lacks its result."""
     if not (folder / "manifest.json").exists():
-        return False
+        return None
     ledger = Ledger.open(folder)
     ledger.close()
-    return len(ledger.results) == ledger.total
+    return ledger.total if len(ledger.results) == ledger.total else None
 
 
 def finished_evaluations(plan: AblationPlan) -> list[tuple[str, Path]]:
     """(label, folder) of every finished evaluation: the expert, then each training run's by variant."""
     found = [("expert", plan.out / "expert" / "suite")] if plan.expert else []
     found += [(run.variant, run.folder / "suite") for run in plan.runs()]
-    return [(label, folder) for label, folder in found if _finished(folder)]
+    return [(label, folder) for label, folder in found if finished_jobs(folder) is not None]
 
 
 def write_tables(plan: AblationPlan, console: Console) -> Path | None:
