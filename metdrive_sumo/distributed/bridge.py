@@ -93,9 +93,18 @@ class FramePublisher:
 
     def on_end(self, record: RouteRecord) -> None:
         if self.session is not None:
-            self.session.close()  # its token vanishes: watchers learn the job is over
-            self.session = None
+            self._token.undeclare()  # watchers learn the job is over
         self.send({"frames": self.sent})
+
+    def close(self) -> None:
+        """Close the session; call it after the record is sent: on a cut link closing blocks for about
+        10 s and then fails, and neither may cost the record."""
+        if self.session is not None:
+            try:
+                self.session.close()
+            except zenoh.ZError:
+                pass
+            self.session = None
 
     def _capture(self, snapshot: Snapshot) -> None:
         """Render and send the frame the agent is about to act on, if one is due and someone watches."""

@@ -42,13 +42,17 @@ def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: flo
         callbacks.append(LiveSender(conn.send, live_hz))
     episode = JobEpisode(Job.from_json(job))
 
+    publishers = []
+
     def agent_callbacks(driver: object) -> list:
         episode.bind(driver)
-        if not frames:
-            return []
-        from metdrive_sumo.distributed.bridge import FramePublisher
+        if frames:
+            from metdrive_sumo.distributed.bridge import FramePublisher
 
-        return [FramePublisher(conn.send, driver, **frames)]
+            publishers.append(FramePublisher(conn.send, driver, **frames))
+        return publishers
     record = drive(episode.job.route, agent_from_json(agent), [*callbacks, *episode.callbacks], agent_callbacks)
     conn.send({**record_to_json(record), "encounters": episode.encounters_json()})
     conn.close()
+    for publisher in publishers:
+        publisher.close()
