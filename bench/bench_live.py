@@ -30,7 +30,7 @@ import numpy as np
 from foxglove.messages import CompressedImage
 
 from metdrive_sumo.agents.expert import ExpertAgent
-from metdrive_sumo.data.episode import CAMERA
+from metdrive_sumo.data.topics import CAMERA
 from metdrive_sumo.data.live import LiveServer
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route

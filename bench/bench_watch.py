@@ -2,7 +2,7 @@
 as ratios to the same job without frames.
 
 One seeded expert route driven in this process as a worker's job process drives it: `run_route`
-with the job's `FramePublisher` (`distributed.bridge`), a zenoh client of a router in another
+with the job's `FramePublisher` (`distributed.frames`), a zenoh client of a router in another
 process (the coordinator's role). Variants: the bare job (no frames); frames, nobody watching;
 one watcher (another process subscribed to the job's frames, reading every message); one watcher
 stopped with SIGSTOP once subscribed (a watcher behind a dead link), continued after the route.
@@ -27,7 +27,7 @@ import zenoh
 
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.distributed import keys
-from metdrive_sumo.distributed.bridge import FramePublisher
+from metdrive_sumo.distributed.frames import FramePublisher
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 
 PORT = 17690

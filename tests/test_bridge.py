@@ -17,7 +17,7 @@ from pathlib import Path
 import zenoh
 
 from foxglove_client import receive
-from metdrive_sumo.data.episode import CAMERA, EGO, LIDAR
+from metdrive_sumo.data.topics import CAMERA, EGO, LIDAR
 from metdrive_sumo.distributed import keys
 from metdrive_sumo.evaluation.ledger import Ledger
 from metdrive_sumo.evaluation.pool import drive

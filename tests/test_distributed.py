@@ -128,7 +128,7 @@ def test_three_workers_one_sigkilled_mid_route_give_one_record_per_job(tmp_path)
         watch = finish(start(tmp_path, "watch", "--connect", "tcp/127.0.0.1:17511", "--once"), 120)
         code, out = finish(coord)
         assert code == 0, out
-        results = one_record_per_job(tmp_path, 4)
+        one_record_per_job(tmp_path, 4)
         failures = [e for e in entries(tmp_path) if e["kind"] == "infra_failure"]
         assert [(e["job"], "liveliness" in e["reason"]) for e in failures] == [(victim_job, True)]
         assert watch[0] == 0 and "workers" in watch[1], watch[1]

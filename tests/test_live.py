@@ -15,7 +15,7 @@ from mcap.reader import make_reader
 from foxglove_client import receive
 from metdrive_sumo.cli import main
 from metdrive_sumo.data.channels import JSON_SCHEMAS
-from metdrive_sumo.data.episode import CAMERA, EGO, LIDAR, SCENE, TF, WAYPOINTS
+from metdrive_sumo.data.topics import CAMERA, EGO, LIDAR, SCENE, TF, WAYPOINTS
 from metdrive_sumo.data.live import RealtimePacer
 from metdrive_sumo.types import Actors, EgoState, Snapshot
 

@@ -7,7 +7,6 @@ import math
 from dataclasses import dataclass
 
 import libsumo
-import numpy as np
 import pytest
 
 from metdrive_sumo.agents.expert import ExpertAgent

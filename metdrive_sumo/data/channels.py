@@ -37,7 +37,7 @@ from foxglove.messages import (Color, CompressedImage, CubePrimitive, FrameTrans
                                LinePrimitive, PackedElementField, PackedElementFieldNumericType, Point3, PointCloud,
                                Pose, Quaternion, SceneEntity, SceneUpdate, Timestamp, Vector3)
 
-from metdrive_sumo.data.episode import ACTORS_ENTITY, CAMERA, CONTROL, EGO, LIDAR, LIGHT, SCENE, TARGET, TF, WAYPOINTS
+from metdrive_sumo.data.topics import ACTORS_ENTITY, CAMERA, CONTROL, EGO, LIDAR, LIGHT, SCENE, TARGET, TF, WAYPOINTS
 from metdrive_sumo.data.features import next_target, to_ego_frame
 from metdrive_sumo.sensors import RigConfig
 from metdrive_sumo.types import Control, Route, Snapshot

@@ -44,15 +44,12 @@ from mcap.records import Schema
 from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoderFactory
 
 from metdrive_sumo.data.features import COLUMNS, EgoRecord, ego_records_to_array, next_target, to_ego_frame
+from metdrive_sumo.data.topics import ACTORS_ENTITY, CAMERA, EGO, LIDAR, LIGHT, SCENE, STATE_TOPICS, TARGET
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfig, lidar_to_bev
 from metdrive_sumo.sensors.bev import box_occupancy
 from metdrive_sumo.types import Route
 
-CAMERA, LIDAR, TF, SCENE = "/camera", "/lidar", "/tf", "/scene"
-EGO, TARGET, LIGHT, CONTROL, WAYPOINTS = "/ego", "/target", "/light", "/control", "/waypoints"
-STATE_TOPICS = (EGO, TARGET, LIGHT, CONTROL)
-ACTORS_ENTITY = "actors"  # the /scene entity holding the actor cubes, the ego's last
 
 
 class RecordingError(UserError):

@@ -1,14 +1,9 @@
-"""Watching a remote job in Foxglove: a job's frames sent over zenoh on request, and `watch --foxglove`.
+"""`watch`: the live tables of the runs, or a remote job in Foxglove (`watch --foxglove`).
 
-A worker's job process runs a :class:`FramePublisher` (a `run_route` callback). It holds the
-liveliness token ``metdrive/<run>/frames/<worker>/<job>`` and a publisher per channel of the
-recording (keys and payloads in `distributed.keys`); at most ``frames_hz`` times a second, and only
-while a subscriber matches its publishers (zenoh's matching status), it renders the sensor rig and
-puts the frame's messages as :class:`~metdrive_sumo.data.channels.EpisodeFrames` encodes them for
-the MCAP file. Nobody watching costs a clock read per policy step. Congestion control DROP: a slow
-watcher loses frames, it never slows the simulation.
-
-:func:`bridge` subscribes to one job's frames and logs them, unchanged, on a local
+:func:`show_tables` shows every reachable run's workers and running jobs from their live samples
+(`distributed.live`), read through a ``RingChannel``: a slow watcher sees the latest samples, never a
+backlog that could slow the simulation. A worker's job process sends its frames while someone
+watches (`distributed.frames`); :func:`bridge` subscribes to one job's frames and logs them, unchanged, on a local
 :class:`~metdrive_sumo.data.live.LiveServer` (the recording's channels and schemas), latest frames
 first when it falls behind; when the job ends it follows the next job of the same worker.
 :func:`watch` is the `watch` command: this bridge with ``--foxglove``, else the table of the runs.
@@ -18,28 +13,17 @@ from __future__ import annotations
 
 import argparse
 import time
-from typing import Callable
 
-import numpy as np
 import zenoh
-from rich.console import Console
+from rich.console import Console, Group
+from rich.live import Live
+from rich.table import Table
 
-from metdrive_sumo.agents.base import Agent
-from metdrive_sumo.data.channels import TOPICS, EpisodeFrames
-from metdrive_sumo.data.episode import EGO
-from metdrive_sumo.data.features import encode_camera_jpeg
+from metdrive_sumo.data.channels import TOPICS
 from metdrive_sumo.data.live import LiveServer
 from metdrive_sumo.distributed import keys
-from metdrive_sumo.distributed.live import show_tables
 from metdrive_sumo.errors import UserError
-from metdrive_sumo.evaluation.criteria import Infraction, RouteRecord
-from metdrive_sumo.evaluation.runner import RouteJob
-from metdrive_sumo.sensors import RigConfig, SensorRig
-from metdrive_sumo.types import Control, Snapshot
-from metdrive_sumo.world.sumo import SumoWorld
 
-CONNECT_TIMEOUT_S = 3.0  # a job process that cannot reach the router drives on without frames
-JPEG_QUALITY = 90
 POLL_S = 0.005
 
 
@@ -50,76 +34,6 @@ def _say(console: Console, line: str) -> None:
 
 def _log_time(sample: zenoh.Sample) -> int:
     return int.from_bytes(bytes(sample.attachment), "little") if sample.attachment is not None else 0
-
-
-class FramePublisher:
-    """A `run_route` callback putting the recording's frames under ``key/<topic>`` while someone watches;
-    at the end it sends ``{"frames": number sent}`` through `send`."""
-
-    def __init__(self, send: Callable[[dict], None], agent: Agent, zenoh_json5: str, key: str, frames_hz: float,
-                 rig: RigConfig | None = None) -> None:
-        self.send, self.agent, self.key, self.period_s = send, agent, key, 1.0 / frames_hz
-        self.rig_config = rig or RigConfig.preset("lite")
-        self.config = zenoh.Config.from_json5(zenoh_json5)
-        self.config.insert_json5("connect/timeout_ms", str(int(CONNECT_TIMEOUT_S * 1000)))
-        self.session: zenoh.Session | None = None
-        self.sent = 0
-
-    def on_start(self, job: RouteJob, world: SumoWorld) -> None:
-        self.sent, self._steps, self._next_s, self._awaiting_control = 0, 0, 0.0, False
-        self._steps_per_frame = job.steps_per_action
-        try:
-            self.session = zenoh.open(self.config)
-        except zenoh.ZError:
-            return  # the route is driven all the same, unwatchable
-        self._publishers = {topic: self.session.declare_publisher(
-            f"{self.key}/{topic.lstrip('/')}", congestion_control=zenoh.CongestionControl.DROP,
-            priority=zenoh.Priority.DATA_LOW) for topic in TOPICS}
-        self._token = self.session.liveliness().declare_token(self.key)
-        self._rig = SensorRig.shared(self.rig_config, world.net)
-        self._rng = np.random.default_rng(job.seed)
-        self._frames = EpisodeFrames(self._put)
-        self._frames.start(self.rig_config, world.route, max(1, round(1.0 / self.period_s)))  # route line: 1 Hz
-        self._capture(world.snapshot)
-
-    def on_step(self, snapshot: Snapshot, control: Control, infractions: list[Infraction]) -> None:
-        self._steps += 1
-        if self._awaiting_control:  # the agent has just acted on the frame sent last
-            self._awaiting_control = False
-            self._frames.log_decision(self._frame_log_time, control, bool(getattr(self.agent, "perturbed", False)),
-                                      getattr(self.agent, "last_waypoints", None))
-        if self._steps % self._steps_per_frame == 0:
-            self._capture(snapshot)
-
-    def on_end(self, record: RouteRecord) -> None:
-        if self.session is not None:
-            self._token.undeclare()  # watchers learn the job is over
-        self.send({"frames": self.sent})
-
-    def close(self) -> None:
-        """Close the session; call it after the record is sent: on a cut link closing blocks for about
-        10 s and then fails, and neither may cost the record."""
-        if self.session is not None:
-            try:
-                self.session.close()
-            except zenoh.ZError:
-                pass
-            self.session = None
-
-    def _capture(self, snapshot: Snapshot) -> None:
-        """Render and send the frame the agent is about to act on, if one is due and someone watches."""
-        if self.session is None or (now_s := time.perf_counter()) < self._next_s:
-            return
-        self._next_s = now_s + self.period_s
-        if not self._publishers[EGO].matching_status.matching:
-            return
-        jpeg = encode_camera_jpeg(self._rig.image(snapshot), JPEG_QUALITY)
-        self._frame_log_time = self._frames.log_frame(snapshot, jpeg.tobytes(), self._rig.scan(snapshot, self._rng))
-        self._awaiting_control = True
-        self.sent += 1
-
-    def _put(self, topic: str, payload: bytes, log_time: int) -> None:
-        self._publishers[topic].put(payload, attachment=log_time.to_bytes(8, "little"))
 
 
 def running_jobs(session: zenoh.Session) -> set[tuple[str, str, str]]:
@@ -193,6 +107,58 @@ def _follow(session: zenoh.Session, console: Console, server: LiveServer, change
                 server.channels.log_encoded(topic, bytes(sample.payload), _log_time(sample))
         if idle:
             time.sleep(POLL_S)
+
+
+def snapshot_tables(session: zenoh.Session, listen_s: float, samples: zenoh.Handler | None = None
+                    ) -> list[Table]:
+    """Tables of every run reachable from `session`: its workers and its running jobs, after listening
+    `listen_s` seconds for live samples."""
+    samples = samples or session.declare_subscriber(keys.key("*", "live", "**"), zenoh.handlers.RingChannel(256))
+    runs = {info["run"]: info for reply in session.get(keys.key("*", "run"), timeout=keys.QUERY_TIMEOUT_S)
+            if reply.ok is not None and (info := keys.decode(reply.ok.payload))}
+    latest: dict[tuple[str, str, str], dict] = {}
+    deadline_s = time.monotonic() + listen_s
+    while time.monotonic() < deadline_s:
+        sample = samples.try_recv()
+        if sample is None:
+            time.sleep(0.05)
+            continue
+        data = keys.decode(sample.payload)
+        latest[(keys.run_of(sample.key_expr), data.get("worker", "?"), data.get("job", "?"))] = data
+    tables = []
+    for run, info in runs.items():
+        alive = {str(reply.ok.key_expr).rsplit("/", 1)[-1] for reply in
+                 session.liveliness().get(keys.key(run, "worker", "*"), timeout=keys.QUERY_TIMEOUT_S)
+                 if reply.ok is not None}
+        jobs = [data for (r, _, _), data in latest.items() if r == run]
+        workers = Table("worker", "alive", "job", "sim speed (x real time)", title=f"run {run}: workers")
+        for worker in sorted(alive | {data["worker"] for data in jobs}):
+            mine = [data for data in jobs if data["worker"] == worker]
+            speed = ", ".join(f"{d['time_s'] / d['wall_s']:.1f}" for d in mine if d["wall_s"] > 0)
+            workers.add_row(worker, "yes" if worker in alive else "no", ", ".join(d["job"] for d in mine) or "-",
+                            speed or "-")
+        rate = [d["wall_s"] / max(d["progress_pct"], 1e-3) for d in jobs if d["progress_pct"] > 1.0]
+        left = info["total"] - info["done"]
+        eta = f", ETA {left * 100 * (sum(rate) / len(rate)) / max(len(alive), 1):.0f} s" if rate and left else ""
+        table = Table("job", "worker", "progress %", "DS so far", "speed m/s", "infractions",
+                      title=f"run {run}: {info['done']} of {info['total']} jobs done, {info['running']} running{eta}")
+        for data in sorted(jobs, key=lambda d: d["job"]):
+            table.add_row(data["job"], data["worker"], f"{data['progress_pct']:.0f}", f"{data['score_pct']:.1f}",
+                          f"{data['speed_mps']:.1f}", str(sum(data["infractions"].values())))
+        tables += [workers, table]
+    return tables
+
+
+def show_tables(session: zenoh.Session, console: Console, once: bool = False) -> None:
+    """`watch`: the tables of every run, refreshed until interrupted (`once`: one snapshot)."""
+    samples = session.declare_subscriber(keys.key("*", "live", "**"), zenoh.handlers.RingChannel(256))
+    if once:
+        console.print(Group(*snapshot_tables(session, 1.5, samples)))
+        return
+    with Live(console=console, auto_refresh=False) as live:
+        while True:
+            live.update(Group(*snapshot_tables(session, 1.0, samples)), refresh=True)
+            time.sleep(0.1)
 
 
 def watch(args: argparse.Namespace, console: Console) -> None:

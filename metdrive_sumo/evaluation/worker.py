@@ -27,7 +27,7 @@ def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: flo
     """Drive the job (`ledger.Job.to_json`, staged if it says so) with a fresh agent (a manifest's "agent")
     and send its record as JSON with its light encounters under "encounters" (with `live_hz`,
     ``{"live": sample}`` messages before it; with `frames`, the arguments of a
-    `distributed.bridge.FramePublisher`, ``{"frames": count}``); Ctrl-C is the parent's to handle."""
+    `distributed.frames.FramePublisher`, ``{"frames": count}``); Ctrl-C is the parent's to handle."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     die_with_parent(parent_pid)
     from metdrive_sumo.evaluation.ledger import Job, agent_from_json
@@ -47,7 +47,7 @@ def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: flo
     def agent_callbacks(driver: object) -> list:
         episode.bind(driver)
         if frames:
-            from metdrive_sumo.distributed.bridge import FramePublisher
+            from metdrive_sumo.distributed.frames import FramePublisher
 
             publishers.append(FramePublisher(conn.send, driver, **frames))
         return publishers

@@ -22,7 +22,8 @@ from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoderFactory
 
 from metdrive_sumo.atomic import write_text_atomic
-from metdrive_sumo.data.episode import EGO, LIGHT, SCENE, _actor_boxes
+from metdrive_sumo.data.episode import _actor_boxes
+from metdrive_sumo.data.topics import EGO, LIGHT, SCENE
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.ledger import Job, agent_from_json
 from metdrive_sumo.studies.clips import MARGIN_S, cut_mcap, encounter_window_s
