@@ -79,6 +79,10 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--lidar-brake", action=argparse.BooleanOptionalAction, default=AgentSpec.lidar_brake,
                         help="a learned agent brakes for LiDAR returns at road-user height along its own waypoints "
                              "(default: on; it raised the shipped agent's held-out DS from 75.6 to 81.6)")
+    add_backend_option(parser)
+
+
+def add_backend_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--backend", default=AgentSpec.backend, choices=BACKENDS,
                         help="what runs a learned agent's network: torch (default, the reference) or onnxruntime "
                              "(about 2.5x faster forward, outputs within 1e-5 of torch's; the 'fast' extra; exported "
