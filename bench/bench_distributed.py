@@ -8,6 +8,9 @@
    coordinator with one worker and with two (on loopback; with `--netns` each on its own host of a
    namespace LAN): the median wall times give the protocol's cost (1 worker against eval) and the
    speed-up of 2 workers over 1. Every run must give the same records (the same jobs, the same seeds).
+   Whole-run walls of one command vary by several percent from run to run here, so the protocol's
+   cost is also timed where it is paid: each worker sums its claim, spooling and delivery round
+   trips and the time from claim to delivery of its jobs (its last log line).
 2. `--trials` runs with two workers where, two seconds after its first claim, one worker's process
    group is SIGKILLed, or with `--netns` every second trial its host's link is cut (and restored once
    its job was handed out again). Each must end with exactly one record per job, equal (status,
@@ -21,6 +24,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shutil
 import signal
 import statistics
@@ -50,6 +54,13 @@ def records(folder: Path) -> dict[str, dict]:
             for e in results}
 
 
+def protocol_seconds(folder: Path) -> tuple[float, float]:
+    """(claim, spool and delivery seconds, claim-to-delivery seconds) summed over the workers' logs."""
+    pattern = re.compile(r"took ([0-9.]+) s of their ([0-9.]+) s from claim to delivery")
+    found = [pattern.search(path.read_text()) for path in sorted(folder.glob("worker*.log"))]
+    return sum(float(m[1]) for m in found if m), sum(float(m[2]) for m in found if m)
+
+
 class Hosts:
     """Where processes run: all on loopback, or host i of a namespace LAN (`distributed.netns`; 0: the
     coordinator's)."""
@@ -61,10 +72,11 @@ class Hosts:
     def endpoint(self) -> str:
         return f"tcp/{self.lan.address(0) if self.lan else '127.0.0.1'}:{self.port}"
 
-    def start(self, host: int, folder: Path, *args: str) -> subprocess.Popen[str]:
+    def start(self, host: int, folder: Path, *args: str, log: str | None = None) -> subprocess.Popen[str]:
         argv = [SCRIPT, *args]
-        return subprocess.Popen(self.lan.command(host, argv) if self.lan else argv, cwd=folder,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        out = open(folder / log, "w") if log else subprocess.DEVNULL  # noqa: SIM115 (the child holds it)
+        return subprocess.Popen(self.lan.command(host, argv) if self.lan else argv, cwd=folder, stdout=out,
+                                stderr=subprocess.STDOUT, start_new_session=True)
 
 
 def ledger_text(folder: Path) -> str:
@@ -78,8 +90,8 @@ def distributed(folder: Path, hosts: Hosts, workers: int, fault: str | None = No
     started_s = time.perf_counter()
     coordinator = hosts.start(0, folder, "coordinator", "--scenario", "suite.toml", "--agent", "expert", "--out",
                               "run", "--listen", hosts.endpoint)
-    pool = [hosts.start(1 + i, folder, "worker", "--connect", hosts.endpoint, "--spool", f"spool{i}")
-            for i in range(workers)]
+    pool = [hosts.start(1 + i, folder, "worker", "--connect", hosts.endpoint, "--spool", f"spool{i}",
+                        log=f"worker{i}.log") for i in range(workers)]
     try:
         if fault is not None:
             while f"-{pool[0].pid}\"" not in ledger_text(folder):
@@ -121,6 +133,7 @@ def main() -> None:
     with NamespaceLan(hosts=3) if args.netns else nullcontext() as lan:
         hosts = Hosts(lan, args.port)
         walls: dict[str, list[float]] = {"eval": [], "1": [], "2": []}
+        shares: list[float] = []  # the protocol's share of one worker's claim-to-delivery time
         reference = None
         for repeat in range(args.repeats):
             for config in walls:
@@ -136,10 +149,18 @@ def main() -> None:
                     walls[config].append(distributed(folder, hosts, int(config)))
                 reference = reference or records(folder)
                 assert records(folder) == reference, f"{folder}: other records than the first run's"
-                print(f"  {config:>4}: {walls[config][-1]:.1f} s", flush=True)
+                timed = ""
+                if config != "eval":
+                    protocol_s, attempts_s = protocol_seconds(folder)
+                    timed = f" (claims, spooling, deliveries: {protocol_s:.3f} s of {attempts_s:.1f} s from claim " \
+                            f"to delivery, {100 * protocol_s / attempts_s:.2f}%)"
+                    if config == "1":
+                        shares.append(100 * protocol_s / attempts_s)
+                print(f"  {config:>4}: {walls[config][-1]:.1f} s{timed}", flush=True)
         bare, one, two = (statistics.median(walls[config]) for config in walls)
         print(f"eval --workers 1: {bare:.1f} s; coordinator + 1 worker: {one:.1f} s "
-              f"(protocol cost {100 * (one - bare) / bare:+.1f}% of the bare wall time)")
+              f"({100 * (one - bare) / bare:+.1f}% of the bare wall time; the worker's own round trips: "
+              f"{statistics.median(shares):.2f}% of its claim-to-delivery time)")
         print(f"coordinator + 2 workers: {two:.1f} s, speed-up over 1 worker {one / two:.2f}x "
               f"(medians of {args.repeats}); every run the same records; load average now "
               f"{os.getloadavg()[0]:.2f}", flush=True)

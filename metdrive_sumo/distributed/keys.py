@@ -51,7 +51,7 @@ import zenoh
 PREFIX = "metdrive"
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
 QUERY_TIMEOUT_S = 3.0
-CONNECT_RETRY = {"period_init_ms": 200, "period_max_ms": 1000, "period_increase_factor": 2}  # zenoh's: 1 s to 4 s
+CONNECT_RETRY = {"period_init_ms": 50, "period_max_ms": 500, "period_increase_factor": 2}  # zenoh's: 1 s to 4 s
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.\-/]")
 
 
@@ -101,6 +101,7 @@ def zenoh_config(*, listen: str | None = None, connect: str | None = None, confi
     if listen:
         config.insert_json5("mode", '"router"')
         config.insert_json5("listen/endpoints", json.dumps([listen]))
+        config.insert_json5("scouting/delay", "0")  # without scouting, opening would wait 0.5 s for nothing
     if connect:
         config.insert_json5("mode", '"client"')
         config.insert_json5("connect/endpoints", json.dumps([connect]))

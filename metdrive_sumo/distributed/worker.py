@@ -64,6 +64,7 @@ class Worker:
         self.name = keys.key("x", f"{socket.gethostname()}-{os.getpid()}").rsplit("/", 1)[-1]
         self.spool, self.frames = Path(spool), frames
         self.context = multiprocessing.get_context("spawn")
+        self.lock = threading.Lock()
 
     def find_run(self) -> dict:
         """The first run a coordinator answers for (waits until one does); refuses it on a hash mismatch."""
@@ -78,6 +79,7 @@ class Worker:
     def serve(self, info: dict) -> int:
         """Run jobs of the run until it is done; the number of jobs driven."""
         self.run, self.driven = info["run"], 0
+        self.protocol_s = self.attempts_s = 0.0  # claim and delivery round trips; claim to delivery, summed
         self.spool.mkdir(parents=True, exist_ok=True)
         with self.session.liveliness().declare_token(keys.key(self.run, "worker", self.name)):
             for path in sorted(self.spool.glob(f"{self.run}-*.json")):
@@ -91,6 +93,7 @@ class Worker:
 
     def _slot(self) -> None:
         while True:
+            claimed_s = time.monotonic()
             claim = keys.query(self.session, keys.key(self.run, "claim"), {"worker": self.name})
             if claim is not None and claim.get("done"):
                 return
@@ -100,14 +103,15 @@ class Worker:
             if claim["checkpoints_sha256"] != self.checkpoints or claim["source_sha256"] != self.source:
                 self.log(f"error: run {self.run}: a claim with other hashes than the run's: refused")
                 return
-            self._attempt(claim)
+            self._attempt(claim, claimed_s)
 
-    def _attempt(self, claim: dict) -> None:
+    def _attempt(self, claim: dict, claimed_s: float) -> None:
         job, attempt, lease_s = Job.from_json(claim["job"]), claim["attempt"], float(claim["lease_s"])
         live_key = keys.key(self.run, "live", self.name, job.id)
         with self.session.liveliness().declare_token(keys.key(self.run, "attempt", claim["token"])):
             frames = None if self.frames is None else {"zenoh_json5": self.frames[0], "frames_hz": self.frames[1],
                                                          "key": keys.key(self.run, "frames", self.name, job.id)}
+            claim_s = time.monotonic() - claimed_s
             process, conn = start_job_process(self.context, job, self.info_agent, self.live_hz, frames)
             self.log(f"{attempt}: started ({job.route.net}, seed {job.route.seed})")
             started_s = renewed_s = time.monotonic()
@@ -145,12 +149,17 @@ class Worker:
                 self.log(f"{attempt}: " + ("lease lost, job dropped" if lost else "job process stuck, killed"
                                             if stuck else "job process died, no result"))
                 return  # leaving the token's scope tells the coordinator
+            delivered_s = time.monotonic()
             path = self.spool / f"{self.run}-{keys.attempt_token(attempt)}.json"
             part = path.with_name(f".{path.name}.part")
             part.write_text(json.dumps({"job": job.id, "attempt": attempt, "record": record}))
             part.replace(path)
             self._deliver(path)
-            self.driven += 1
+            now_s = time.monotonic()
+            with self.lock:
+                self.driven += 1
+                self.protocol_s += claim_s + now_s - delivered_s
+                self.attempts_s += now_s - claimed_s
 
     def _deliver(self, path: Path) -> None:
         """Send a spooled result until the coordinator answers, then drop it from the spool (unless another
@@ -173,7 +182,9 @@ def work_for_runs(session: zenoh.Session, worker: Worker, forever: bool = False)
                                                                 info["agent"])
         worker.log(f"run {info['run']}: {info['total'] - info['done']} of {info['total']} jobs to do")
         driven = worker.serve(info)
-        worker.log(f"run {info['run']} done: {driven} jobs driven here")
+        share = f"{100 * worker.protocol_s / worker.attempts_s:.2f}%" if worker.attempts_s else "-"
+        worker.log(f"run {info['run']} done: {driven} jobs driven here; claims, spooling and deliveries took "
+                   f"{worker.protocol_s:.3f} s of their {worker.attempts_s:.1f} s from claim to delivery ({share})")
         if not forever:
             return
         while keys.query(session, keys.key(info["run"], "run"), {}) is not None:
