@@ -27,7 +27,7 @@ from metdrive_sumo.distributed import keys
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.evaluation.ledger import Job, agent_from_json, file_sha256, source_sha256
 from metdrive_sumo.agents.registry import default_checkpoint
-from metdrive_sumo.evaluation.pool import STOP_GRACE_S, start_job_process
+from metdrive_sumo.evaluation.pool import reap, reap_in_background, start_job_process
 
 IDLE_POLL_S = 0.2  # between claims while every job is handed out, and between result deliveries
 STARTUP_S = 300.0  # a job process that sends no live sample for this long after its start is stuck
@@ -80,6 +80,7 @@ class Worker:
         """Run jobs of the run until it is done; the number of jobs driven."""
         self.run, self.driven = info["run"], 0
         self.protocol_s = self.attempts_s = 0.0  # claim and delivery round trips; claim to delivery, summed
+        self.reapers: list[threading.Thread] = []
         self.spool.mkdir(parents=True, exist_ok=True)
         with self.session.liveliness().declare_token(keys.key(self.run, "worker", self.name)):
             for path in sorted(self.spool.glob(f"{self.run}-*.json")):
@@ -87,7 +88,7 @@ class Worker:
             threads = [threading.Thread(target=self._slot, daemon=True) for _ in range(self.slots)]
             for thread in threads:
                 thread.start()
-            for thread in threads:
+            for thread in [*threads, *self.reapers]:
                 thread.join()
         return self.driven
 
@@ -141,14 +142,11 @@ class Worker:
                     renewed_s, lost = time.monotonic(), reply is not None and not reply.get("ok")
             if record is None:
                 process.terminate()
-            process.join(STOP_GRACE_S)
-            if process.is_alive():
-                process.kill()
-            conn.close()
-            if record is None:
+                reap(process, conn)
                 self.log(f"{attempt}: " + ("lease lost, job dropped" if lost else "job process stuck, killed"
                                             if stuck else "job process died, no result"))
                 return  # leaving the token's scope tells the coordinator
+            self.reapers.append(reap_in_background(process, conn))  # it exits while the next job starts
             delivered_s = time.monotonic()
             path = self.spool / f"{self.run}-{keys.attempt_token(attempt)}.json"
             part = path.with_name(f".{path.name}.part")

@@ -93,6 +93,7 @@ class LocalPool:
     def run(self, ledger: Ledger, order: list[Job] | None = None) -> None:
         context = multiprocessing.get_context("spawn")
         queue, running = deque(ledger.pending() if order is None else order), {}
+        exiting: list[threading.Thread] = []  # reapers of job processes that delivered their record
         try:
             while queue or running:
                 while queue and len(running) < self.workers:
@@ -101,7 +102,7 @@ class LocalPool:
                     running[task.process.sentinel] = task
                 ready = wait([*running, *(task.conn for task in running.values())])
                 for task in [t for t in running.values() if t.process.sentinel in ready or t.conn in ready]:
-                    if self._collect(ledger, task):
+                    if self._collect(ledger, task, exiting):
                         del running[task.process.sentinel]
                         if task.job.id not in ledger.results:
                             queue.appendleft(task.job)  # an infrastructure failure within the budget: retry
@@ -109,7 +110,9 @@ class LocalPool:
             for task in running.values():
                 task.process.terminate()
             for task in running.values():
-                _reap(task)
+                reap(task.process, task.conn)
+            for thread in exiting:
+                thread.join()
 
     @staticmethod
     def _start(context: multiprocessing.context.SpawnContext, ledger: Ledger, job: Job) -> _Running:
@@ -118,9 +121,9 @@ class LocalPool:
         return _Running(job, attempt, process, receiver)
 
     @staticmethod
-    def _collect(ledger: Ledger, task: _Running) -> bool:
-        """Take a finished worker's record (its encounters written first), or record its death; False
-        while it is still running."""
+    def _collect(ledger: Ledger, task: _Running, exiting: list[threading.Thread]) -> bool:
+        """Take a finished worker's record (its encounters written first; the process is left to exit
+        while the next job starts), or record its death; False while it is still running."""
         if task.conn.poll():
             try:
                 message = task.conn.recv()
@@ -130,11 +133,11 @@ class LocalPool:
             if record is not None:
                 write_job_encounters(ledger.run_dir, task.job, message.get("encounters", []))
                 ledger.finish(task.job.id, task.attempt, record)
-                _reap(task)
+                exiting.append(reap_in_background(task.process, task.conn))
                 return True
         elif task.process.is_alive():
             return False
-        _reap(task)
+        reap(task.process, task.conn)
         code = task.process.exitcode
         reason = f"worker killed by {signal.Signals(-code).name}" if code < 0 else \
             f"worker exited with code {code} and no result"
@@ -162,10 +165,18 @@ def start_job_process(context: multiprocessing.context.SpawnContext, job: Job, a
     return process, receiver
 
 
-def _reap(task: _Running) -> None:
-    """Wait for a worker that is done or told to stop; kill it if it takes longer than the grace time."""
-    task.process.join(STOP_GRACE_S)
-    if task.process.is_alive():
-        task.process.kill()
-        task.process.join()
-    task.conn.close()
+def reap(process: multiprocessing.process.BaseProcess, conn: Connection) -> None:
+    """Wait for a job process that is done or told to stop; kill it if it takes longer than the grace time."""
+    process.join(STOP_GRACE_S)
+    if process.is_alive():
+        process.kill()
+        process.join()
+    conn.close()
+
+
+def reap_in_background(process: multiprocessing.process.BaseProcess, conn: Connection) -> threading.Thread:
+    """`reap` in a thread: a job process that has sent its record takes about 0.1 s to exit (the
+    interpreter's teardown), which the next job need not wait for."""
+    thread = threading.Thread(target=reap, args=(process, conn), name=f"reap {process.name}", daemon=True)
+    thread.start()
+    return thread
