@@ -36,3 +36,17 @@ def test_light_poles_stand_clear_of_tight_right_turns(tight_corners: Path) -> No
     job = RouteJob(net=str(tight_corners), edges=("left1A1", "A1A0", "A0bottom0"), traffic="empty")
     record = run_route(job, ExpertAgent())  # two right turns at lights: it hit both poles before
     assert record.status == "Completed" and not record.infractions["collisions_layout"]
+
+
+def test_a_pole_with_no_clear_place_behind_it_steps_away_from_the_road() -> None:
+    """On Bologna's Pasubio scenario junction 9's lanes wrap around the corner of edge 56[1][1]: every
+    place up to 9 m back along the approach lies inside a turning lane, and the expert turning right
+    through :9_7_0 hit the pole that stayed there (DS 64.6 on this route)."""
+    net_path = Path(__file__).parents[1] / "networks" / "foreign" / "bologna-pasubio.net.xml"
+    net = read_net(net_path)
+    segments = _driving_segments(net)
+    poles = TownGeometry.from_sumolib(net).heads.pole_xy_m
+    assert min(_clearance_m(pole, segments) for pole in poles) >= POLE_SIZE_M / 2 + POLE_CLEARANCE_M
+    job = RouteJob(net=str(net_path), edges=("56[1][1]", "70"), traffic="empty")
+    record = run_route(job, ExpertAgent())
+    assert record.status == "Completed" and not record.infractions["collisions_layout"]

@@ -407,7 +407,7 @@ def _add_signals(drive: list[sumolib.net.lane.Lane], add: AddPolygons, heads: li
         facing = float(np.arctan2(-direction[1], -direction[0]))
         heads.append((head_xy, facing, shown[0], shown[1], lane.getID(), len(poles)))
     if heads and heads[-1][5] == len(poles):
-        poles.append(_clear_pole(pole, direction, segments))
+        poles.append(_clear_pole(pole, direction, right, segments))
 
 
 def _driving_segments(net: sumolib.net.Net) -> np.ndarray:
@@ -427,13 +427,17 @@ def _clearance_m(point: np.ndarray, segments: np.ndarray) -> float:
     return float(distance.min()) if len(distance) else np.inf
 
 
-def _clear_pole(pole: np.ndarray, direction: np.ndarray, segments: np.ndarray) -> np.ndarray:
+def _clear_pole(pole: np.ndarray, direction: np.ndarray, right: np.ndarray, segments: np.ndarray) -> np.ndarray:
     """The pole moved back along its approach, ``POLE_BACK_STEP_M`` at a time, until it stands
     ``POLE_CLEARANCE_M`` outside every driving lane (on a net whose corners have no sidewalk a right
-    turn sweeps over its place past the stop line); where no step is clear, the first place."""
+    turn sweeps over its place past the stop line); where no step back is clear (a junction whose
+    lanes wrap around the corner), also away from the road to its right by as many steps; where no
+    place is clear, the first one."""
     near = segments[np.min(np.abs(segments[:, :4] - np.tile(pole, 2)), axis=1) < 40.0]
-    for step in range(POLE_BACK_STEPS + 1):
-        candidate = pole - direction * (POLE_BACK_STEP_M * step)
+    steps = [(back, 0) for back in range(POLE_BACK_STEPS + 1)]
+    steps += [(back, out) for out in range(1, POLE_BACK_STEPS + 1) for back in range(POLE_BACK_STEPS + 1)]
+    for back, out in steps:
+        candidate = pole - direction * (POLE_BACK_STEP_M * back) + right * (POLE_BACK_STEP_M * out)
         if _clearance_m(candidate, near) >= POLE_SIZE_M / 2 + POLE_CLEARANCE_M:
             return candidate
     return pole
