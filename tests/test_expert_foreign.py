@@ -6,10 +6,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from metdrive_sumo.agents.expert import ExpertAgent
-from metdrive_sumo.evaluation.runner import RouteJob, run_route
+from metdrive_sumo.agents.expert import STEERABLE_RADIUS_M, ExpertAgent, curvature_per_m, steerable_path
+from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 from metdrive_sumo.sensors.geometry import POLE_CLEARANCE_M, POLE_SIZE_M, TownGeometry, _clearance_m, _driving_segments
 from metdrive_sumo.world.sumo import read_net
 
@@ -50,3 +51,18 @@ def test_a_pole_with_no_clear_place_behind_it_steps_away_from_the_road() -> None
     job = RouteJob(net=str(net_path), edges=("56[1][1]", "70"), traffic="empty")
     record = run_route(job, ExpertAgent())
     assert record.status == "Completed" and not record.infractions["collisions_layout"]
+
+
+def test_a_corner_tighter_than_the_ego_can_steer_is_taken_on_its_inside() -> None:
+    """Bologna's Andrea Costa junction 47 bends route 58[0] -> 58[1] at about a 2 m radius; the ego
+    turns no tighter than 4 m, swung wide onto the neighbouring edge 57[0] (5 m outside its route
+    lanes, and in dense traffic into a car). The expert now steers along the route rounded off to
+    a radius it can drive (`steerable_path`), which leaves a route without such corners as it is."""
+    net_path = Path(__file__).parents[1] / "networks" / "foreign" / "bologna-acosta.net.xml"
+    job = RouteJob(net=str(net_path), edges=("58[0]", "58[1]"), traffic="empty")
+    record = run_route(job, ExpertAgent())
+    assert record.status == "Completed" and not record.infractions["outside_route_lanes"], record.infractions
+    path = prepare(RouteJob(net="town02", seed=1)).route.points_xy_m
+    assert np.array_equal(steerable_path(path), path)
+    corner = prepare(job).route.points_xy_m
+    assert 1 / curvature_per_m(steerable_path(corner)).max() >= STEERABLE_RADIUS_M > 1 / curvature_per_m(corner).max()

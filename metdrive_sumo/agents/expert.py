@@ -20,6 +20,34 @@ from metdrive_sumo.world.ego import EgoParams
 
 JUNCTION_ZONE_M = 25  # forecasts look further ahead this close to a junction
 TURN_CURVATURE_PER_M = 1 / 30  # route points curving tighter than a 30 m radius, and 8 m around them, are a turn
+STEERABLE_RADIUS_M = 4.5  # the ego turns no tighter than 4.0 m (EgoParams: 2.8 m wheelbase, 35 degrees)
+
+
+def curvature_per_m(points_xy_m: np.ndarray) -> np.ndarray:
+    """|curvature| at each point of a polyline, averaged over 5 points (as the speed cap reads the route)."""
+    if len(points_xy_m) < 3:
+        return np.zeros(len(points_xy_m))
+    dx, dy = np.gradient(points_xy_m[:, 0]), np.gradient(points_xy_m[:, 1])
+    heading = np.unwrap(np.arctan2(dy, dx))
+    curvature = np.abs(np.gradient(heading)) / np.maximum(np.hypot(dx, dy), 1e-6)
+    return np.convolve(curvature, np.ones(5) / 5, mode="same")
+
+
+def steerable_path(points_xy_m: np.ndarray, min_radius_m: float = STEERABLE_RADIUS_M,
+                   max_rounds: int = 300) -> np.ndarray:
+    """The route's points with every corner tighter than the ego can steer rounded off on its inside
+    (imported nets' junctions turn at 2-3 m radii; SUMO's cars follow them, a bicycle model cannot and
+    swung wide into the opposite lanes). Each round moves the points of the tight stretches, and two
+    on either side, halfway to their neighbours' mean; a route without such a corner comes back as is."""
+    path = np.array(points_xy_m, dtype=np.float64)
+    for _ in range(max_rounds):
+        tight = curvature_per_m(path) > 1.0 / min_radius_m
+        if not tight.any():
+            break
+        move = np.convolve(tight, np.ones(5), mode="same") > 0
+        move[[0, -1]] = False
+        path[move] = 0.5 * path[move] + 0.25 * (path[np.flatnonzero(move) - 1] + path[np.flatnonzero(move) + 1])
+    return path
 
 
 @dataclass(frozen=True)
@@ -58,6 +86,7 @@ class ExpertAgent:
 
     def reset(self, net: sumolib.net.Net, route: Route) -> None:
         self.route = route
+        self._path_xy_m = steerable_path(route.points_xy_m)
         limits = np.array([net.getLane(lane).getSpeed() for lane in route.lane_ids])
         self._speed_cap_mps = np.minimum(limits, self.config.cruise_speed_mps)
         heading = np.unwrap(route.heading_rad)
@@ -79,14 +108,14 @@ class ExpertAgent:
         return self._pedals(snapshot.ego.speed_mps, self.acceleration(snapshot), self._steer(snapshot))
 
     def _steer(self, snapshot: Snapshot) -> float:
-        """Pure pursuit from the rear axle to a route point a speed-dependent distance ahead."""
+        """Pure pursuit from the rear axle to a point of the steerable path a speed-dependent distance ahead."""
         ego, p = snapshot.ego, self.ego_params
         lookahead_m = self.config.min_lookahead_m + self.config.lookahead_per_mps * ego.speed_mps
         index = min(snapshot.route_index + int(round(lookahead_m + p.rear_axle_to_centre_m)),
-                    len(self.route.points_xy_m) - 1)
+                    len(self._path_xy_m) - 1)
         rear_x = ego.x_m - math.cos(ego.heading_rad) * p.rear_axle_to_centre_m
         rear_y = ego.y_m - math.sin(ego.heading_rad) * p.rear_axle_to_centre_m
-        dx, dy = self.route.points_xy_m[index] - (rear_x, rear_y)
+        dx, dy = self._path_xy_m[index] - (rear_x, rear_y)
         return pursuit_steer(math.atan2(dy, dx) - ego.heading_rad, math.hypot(dx, dy), p.wheelbase_m, p.max_steer_rad)
 
     def acceleration(self, snapshot: Snapshot) -> float:
