@@ -84,10 +84,11 @@ def ledger_text(folder: Path) -> str:
     return path.read_text() if path.exists() else ""
 
 
-def distributed(folder: Path, hosts: Hosts, workers: int, fault: str | None = None) -> float:
-    """Wall seconds of a coordinator with `workers` workers; `fault` ("kill" or "cut") hits the first
-    worker 2 s after its first claim."""
-    started_s = time.perf_counter()
+def distributed(folder: Path, hosts: Hosts, workers: int, fault: str | None = None) -> tuple[float, float | None]:
+    """Wall seconds of a coordinator with `workers` workers, and with a `fault` ("kill" or "cut", hitting
+    the first worker 2 s after its first claim) the seconds from the fault until the ledger records the
+    lost attempt (its job is back in the queue)."""
+    started_s, requeued_s = time.perf_counter(), None
     coordinator = hosts.start(0, folder, "coordinator", "--scenario", "suite.toml", "--agent", "expert", "--out",
                               "run", "--listen", hosts.endpoint)
     pool = [hosts.start(1 + i, folder, "worker", "--connect", hosts.endpoint, "--spool", f"spool{i}",
@@ -97,15 +98,18 @@ def distributed(folder: Path, hosts: Hosts, workers: int, fault: str | None = No
             while f"-{pool[0].pid}\"" not in ledger_text(folder):
                 time.sleep(0.1)
             time.sleep(2.0)
+            faulted_s = time.perf_counter()
             if fault == "kill":
                 os.killpg(pool[0].pid, signal.SIGKILL)
             else:
                 hosts.lan.cut(1)
-                while '"infra_failure"' not in ledger_text(folder):
-                    time.sleep(0.1)
+            while '"infra_failure"' not in ledger_text(folder) and coordinator.poll() is None:
+                time.sleep(0.01)
+            requeued_s = time.perf_counter() - faulted_s
+            if fault == "cut":
                 hosts.lan.restore(1)
         assert coordinator.wait(timeout=TIMEOUT_S) == 0, f"coordinator failed in {folder}"
-        return time.perf_counter() - started_s
+        return time.perf_counter() - started_s, requeued_s
     finally:
         for process in (coordinator, *pool):
             if process.poll() is None:
@@ -146,7 +150,7 @@ def main() -> None:
                     walls[config].append(time.perf_counter() - started_s)
                 else:
                     hosts.port += 1
-                    walls[config].append(distributed(folder, hosts, int(config)))
+                    walls[config].append(distributed(folder, hosts, int(config))[0])
                 reference = reference or records(folder)
                 assert records(folder) == reference, f"{folder}: other records than the first run's"
                 timed = ""
@@ -164,22 +168,25 @@ def main() -> None:
         print(f"coordinator + 2 workers: {two:.1f} s, speed-up over 1 worker {one / two:.2f}x "
               f"(medians of {args.repeats}); every run the same records; load average now "
               f"{os.getloadavg()[0]:.2f}", flush=True)
-        equal = 0
+        equal, requeues = 0, {"kill": [], "cut": []}
         for trial in range(args.trials):
             fault = "cut" if args.netns and trial % 2 else "kill"
             folder = args.out / f"{fault}-{trial}"
             write_suite(folder, seeds, args.length_m, args.traffic)
             hosts.port += 1
-            wall_s = distributed(folder, hosts, 2, fault)
+            wall_s, requeued_s = distributed(folder, hosts, 2, fault)
             same = records(folder) == reference
             equal += same
+            requeues[fault].append(requeued_s)
             reasons = [json.loads(line)["reason"] for line in ledger_text(folder).splitlines()
                        if '"infra_failure"' in line]
             print(f"trial {trial} ({fault}): one record per job, {'equal to' if same else 'DIFFERENT from'} the "
-                  f"run without faults; infrastructure failures: {reasons}; {wall_s:.1f} s", flush=True)
+                  f"run without faults; infrastructure failures: {reasons}; job back in the queue "
+                  f"{requeued_s:.2f} s after the fault; {wall_s:.1f} s", flush=True)
         if args.trials:
             print(f"{equal} of {args.trials} trials: every job exactly one record, results equal to the run "
-                  f"without faults")
+                  f"without faults; " + "; ".join(f"{fault}: back in the queue after at most {max(times):.2f} s"
+                                                   for fault, times in requeues.items() if times))
 
 
 if __name__ == "__main__":
