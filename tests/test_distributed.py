@@ -294,19 +294,21 @@ def lan():
 
 
 def test_a_worker_cut_off_mid_job_loses_it_to_another_and_rejoins(tmp_path, lan):
-    suite(tmp_path, (1, 2), length_m=100.0)
+    suite(tmp_path, (1, 2), length_m=300.0)
     endpoint = f"tcp/{lan.address(0)}:17530"
 
-    def on(host: int, *args: str) -> subprocess.Popen[str]:
-        return subprocess.Popen(lan.command(host, [*CLI, *args]), cwd=tmp_path, stdout=subprocess.PIPE,
+    def on(host: int, *args: str, log: Path | None = None) -> subprocess.Popen[str]:
+        out = open(log, "w") if log else subprocess.PIPE  # noqa: SIM115 (the child holds it)
+        return subprocess.Popen(lan.command(host, [*CLI, *args]), cwd=tmp_path, stdout=out,
                                 stderr=subprocess.STDOUT, text=True, start_new_session=True)
     coord = on(0, "coordinator", "--scenario", "suite.toml", "--agent", "expert", "--out", "run", "--listen", endpoint,
                "--lease-s", "4")
-    cut_off = on(1, "worker", "--connect", endpoint, "--spool", "spool-1")
+    log = tmp_path / "cut-off.log"
+    cut_off = on(1, "worker", "--connect", endpoint, "--spool", "spool-1", log=log)
     other = None
     try:
-        wait_for(lambda: len(claimed_by(tmp_path, cut_off)) == 2, 120)  # its first job done over the LAN
-        time.sleep(1.0)
+        # its first job done over the LAN, its second one's process just started: cut it off mid-job
+        wait_for(lambda: log.read_text().count(": started") == 2, 120)
         lan.cut(1)
         other = on(2, "worker", "--connect", endpoint, "--spool", "spool-2")
         wait_for(lambda: claimed_by(tmp_path, other), 120)  # after the cut-off attempt's lease ran out
@@ -319,8 +321,8 @@ def test_a_worker_cut_off_mid_job_loses_it_to_another_and_rejoins(tmp_path, lan)
         assert [(e["attempt"], "lease" in e["reason"]) for e in failures] == [(second, True)]
         assert results[first.rsplit("/", 1)[0]]["attempt"] == first
         assert results[second.rsplit("/", 1)[0]]["attempt"] == claimed_by(tmp_path, other)[0]["attempt"]
-        code, out = finish(cut_off, 60)  # back on the LAN, it learns its attempt is stale and the run done
-        assert code == 0, out
+        assert cut_off.wait(60) == 0, log.read_text()  # back on the LAN, it learns its attempt is stale, the run done
+        out = log.read_text()
         assert f"{second}: lease lost, job dropped" in out or f"{second}: result rejected" in out, out
     finally:
         kill_all(coord, cut_off, *([other] if other else []))
