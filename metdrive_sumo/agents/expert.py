@@ -24,7 +24,8 @@ STEERABLE_RADIUS_M = 4.5  # the ego turns no tighter than 4.0 m (EgoParams: 2.8 
 
 
 def curvature_per_m(points_xy_m: np.ndarray) -> np.ndarray:
-    """|curvature| at each point of a polyline, averaged over 5 points (as the speed cap reads the route)."""
+    """|curvature| at each point of a polyline, from its points' own headings and spacing, averaged over
+    5 points as the speed cap averages the route's."""
     if len(points_xy_m) < 3:
         return np.zeros(len(points_xy_m))
     dx, dy = np.gradient(points_xy_m[:, 0]), np.gradient(points_xy_m[:, 1])
@@ -46,7 +47,8 @@ def steerable_path(points_xy_m: np.ndarray, min_radius_m: float = STEERABLE_RADI
             break
         move = np.convolve(tight, np.ones(5), mode="same") > 0
         move[[0, -1]] = False
-        path[move] = 0.5 * path[move] + 0.25 * (path[np.flatnonzero(move) - 1] + path[np.flatnonzero(move) + 1])
+        moved = np.flatnonzero(move)
+        path[moved] = 0.5 * path[moved] + 0.25 * (path[moved - 1] + path[moved + 1])
     return path
 
 

@@ -51,7 +51,6 @@ from metdrive_sumo.sensors.bev import box_occupancy
 from metdrive_sumo.types import Route
 
 
-
 class RecordingError(UserError):
     """An MCAP file that is not a complete, readable episode recording."""
 
