@@ -13,6 +13,7 @@ import pytest
 import sumolib
 
 from metdrive_sumo.control import ControllerConfig
+from metdrive_sumo.hashing import file_sha256, net_sha256
 from metdrive_sumo.world.towns import (NETWORKS_DIR, TOWNS, NetError, build_town, netconvert_binary, resolve_net,
                                        sumo_home, town_info)
 
@@ -164,6 +165,20 @@ def test_cache_is_invalidated_by_a_source_change(tmp_path: Path) -> None:
     moved = sumolib.net.readNet(str(second)).getNode("r0c1").getCoord()
     original = sumolib.net.readNet(str(build_town("town02"))).getNode("r0c1").getCoord()
     assert moved[0] == pytest.approx(original[0] - 20.0)
+
+
+def test_the_same_town_built_in_two_checkouts_hashes_alike(tmp_path: Path) -> None:
+    """Run manifests hash nets without netconvert's header (build time, input paths): a run started in
+    one checkout resumes in another, or after the net cache was rebuilt."""
+    builds = []
+    for checkout in ("a", "b"):
+        (tmp_path / checkout).mkdir()
+        copy_town("town02", tmp_path / checkout)
+        builds.append(build_town("town02", tmp_path / checkout))
+    assert file_sha256(builds[0]) != file_sha256(builds[1])
+    assert net_sha256(builds[0]) == net_sha256(builds[1]) == net_sha256(build_town("town02"))
+    copy_town("town01", tmp_path / "a")
+    assert net_sha256(build_town("town01", tmp_path / "a")) != net_sha256(builds[0])
 
 
 def test_failed_build_names_the_error_and_leaves_no_file(tmp_path: Path) -> None:

@@ -56,6 +56,7 @@ from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, camera_input
                                          future_path, future_waypoints, history_features, light_hazards, path_end_row,
                                          smooth_controls, target_point_ego, track_arc_m)
 from metdrive_sumo.errors import UserError
+from metdrive_sumo.hashing import file_sha256
 from metdrive_sumo.training.recipe import TrainRecipe
 from metdrive_sumo.types import Route
 from metdrive_sumo.world.route import RouteError, route_through, with_target_rule
@@ -79,14 +80,6 @@ def episode_files(folder: str | Path) -> list[Path]:
     if not files:
         raise DatasetError(f"no .mcap episodes in {folder}")
     return files
-
-
-def file_sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with path.open("rb") as stream:
-        while block := stream.read(1 << 20):
-            digest.update(block)
-    return digest.hexdigest()
 
 
 def content_hash(names_and_digests: list[tuple[str, str]]) -> str:

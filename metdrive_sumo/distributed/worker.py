@@ -25,7 +25,8 @@ import zenoh
 
 from metdrive_sumo.distributed import keys
 from metdrive_sumo.errors import UserError
-from metdrive_sumo.evaluation.ledger import Job, agent_from_json, file_sha256, source_sha256
+from metdrive_sumo.evaluation.ledger import Job, agent_from_json, source_sha256
+from metdrive_sumo.hashing import file_sha256
 from metdrive_sumo.agents.registry import default_checkpoint
 from metdrive_sumo.evaluation.pool import reap, reap_in_background, start_job_process
 

@@ -10,7 +10,7 @@ A job is one route in one repetition, with a stable id ``GROUP/ROUTE_ID/repN``. 
                "repetitions": int, "traffic_seeds": str (the rule)},
      "agent": {AgentSpec fields; "checkpoint" and "ensemble" as given, informational},
      "checkpoints_sha256": [SHA-256 of the agent's checkpoint, then of each ensemble one] (expert: []),
-     "nets_sha256": {net as given: SHA-256 of the net file},
+     "nets_sha256": {net as given: SHA-256 of the net file without netconvert's header},
      "code": {"source_sha256": str (of the package's .py files), "git_revision": str | null},
      "options": {"infra_retries": int},
      "jobs": [{"id": str, "group": str, "repetition": int, "route": {RouteJob fields},
@@ -54,6 +54,7 @@ from typing import Callable
 
 from metdrive_sumo.agents.registry import AgentSpec, default_checkpoint
 from metdrive_sumo.errors import UserError
+from metdrive_sumo.hashing import file_sha256, net_sha256
 from metdrive_sumo.evaluation.results import (
     Results, record_from_json, record_to_json, write_json_atomic, write_results,
 )
@@ -114,14 +115,6 @@ def failed_record(route: RouteJob, status: str, route_length_m: float = 0.0) -> 
 
 
 # -------------------------------------------------------------------- manifest
-def file_sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as stream:
-        for block in iter(lambda: stream.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
-
-
 def source_sha256(package_dir: Path = PACKAGE_DIR) -> str:
     """One hash of the package's source: the code revision that matters, with or without git."""
     digest = hashlib.sha256()
@@ -157,7 +150,7 @@ def build_manifest(suite_name: str, jobs: list[Job], agent: AgentSpec, repetitio
                   "traffic_seeds": traffic_seeds},
         "agent": dataclasses.asdict(agent),
         "checkpoints_sha256": [file_sha256(Path(path)) for path in checkpoints],
-        "nets_sha256": {net: file_sha256(resolve_net(net)) for net in nets},
+        "nets_sha256": {net: net_sha256(resolve_net(net)) for net in nets},
         "code": {"source_sha256": source_sha256(), "git_revision": git_revision()},
         "options": {"infra_retries": infra_retries},
         "jobs": jobs_json,
