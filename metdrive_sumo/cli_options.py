@@ -42,6 +42,13 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
         return super()._get_help_string(action)
 
 
+def non_negative_float(text: str) -> float:
+    value = float(text)
+    if not value >= 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {text}")
+    return value
+
+
 def positive_float(text: str) -> float:
     value = float(text)
     if not value > 0:
@@ -80,6 +87,7 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
                         help="a learned agent brakes for LiDAR returns at road-user height along its own waypoints "
                              "(default: on; it raised the shipped agent's held-out DS from 75.6 to 81.6)")
     add_backend_option(parser)
+    add_start_speed_option(parser)
 
 
 def add_backend_option(parser: argparse.ArgumentParser) -> None:
@@ -89,9 +97,16 @@ def add_backend_option(parser: argparse.ArgumentParser) -> None:
                              "once per checkpoint into the user's cache, or $METDRIVE_SUMO_CACHE)")
 
 
+def add_start_speed_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--start-speed", dest="start_speed_mps", type=non_negative_float,
+                        default=AgentSpec.start_speed_mps, metavar="MPS",
+                        help="a learned agent, once stopped, stays braked until its desired speed reaches this "
+                             "(default 0: TransFuser's rules, which inch a standing car on at 0.4 m/s)")
+
+
 def agent_spec(args: argparse.Namespace) -> AgentSpec:
     return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index, args.lidar_brake, tuple(args.ensemble),
-                     args.backend)
+                     args.backend, args.start_speed_mps)
 
 
 def add_traffic_options(parser: argparse.ArgumentParser) -> None:

@@ -11,6 +11,7 @@ import torch
 from metdrive_sumo.control import ControllerConfig, ControllerState, PIDController, waypoints_to_control
 from metdrive_sumo.control.pid import pure_pursuit_steer
 from metdrive_sumo.data.features import to_ego_frame
+from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.types import EgoState
 from metdrive_sumo.world.ego import BicycleModel
 
@@ -127,6 +128,29 @@ def test_moving_resets_stopped_timer() -> None:
     waypoints_to_control(straight(3.0), 3.0, state)
     assert state.stopped_s == 0.0
     assert not any(r.creeping for r in run_stopped(state, 9.5))
+
+
+def distance_driven_m(config: ControllerConfig, desired_mps: float, seconds: float,
+                       car: BicycleModel | None = None) -> tuple[float, BicycleModel]:
+    """(metres driven, the car) with waypoints that ask for ``desired_mps``, from a standstill by default."""
+    car = car or BicycleModel(EgoState(0.0, 0.0, 0.0, 0.0))
+    state, start_m = ControllerState(config), car.state.x_m
+    for _ in range(round(seconds / config.step_dt_s)):
+        car.step(waypoints_to_control(straight(desired_mps), car.state.speed_mps, state).control, config.step_dt_s)
+    return car.state.x_m - start_m, car
+
+
+def test_a_standing_start_keeps_a_stopped_car_from_inching_on_until_the_waypoints_ask_to_go() -> None:
+    transfuser, held = ControllerConfig(), ControllerConfig(start_speed_mps=1.0)
+    inched_m, _ = distance_driven_m(transfuser, 0.7, 20.0)  # a network's noise while it stands at a red light
+    assert inched_m > 2.0  # TransFuser's rules start and brake in turn: over a stop line
+    standing_m, car = distance_driven_m(held, 0.7, 20.0)
+    assert standing_m == 0.0
+    driven_m, car = distance_driven_m(held, 5.0, 3.0, car)  # the waypoints say go
+    assert driven_m > 5.0 and car.state.speed_mps > 3.0
+    assert distance_driven_m(held, 0.7, 3.0, car)[0] > 0.5  # under way it follows a slow plan as before
+    with pytest.raises(ConfigError, match="start_speed_mps"):
+        ControllerConfig(start_speed_mps=-1.0)
 
 
 def test_must_stop_brakes_except_while_creeping() -> None:

@@ -141,7 +141,8 @@ class MetDriveAgent:
     def __init__(self, checkpoint: str | Path, name: str = "metdrive", seed: int = 0,
                  safety: bool = True, safety_config: SafetyConfig = SafetyConfig(),
                  aim_index: float = ControllerConfig.aim_index, lidar_brake: bool = True,
-                 ensemble: tuple[str | Path, ...] = (), backend: str = "torch") -> None:
+                 ensemble: tuple[str | Path, ...] = (), backend: str = "torch",
+                 start_speed_mps: float = ControllerConfig.start_speed_mps) -> None:
         self.name = name
         self.checkpoint = Path(checkpoint)
         self.model, self.config, extra = load_checkpoint(self.checkpoint)
@@ -153,7 +154,7 @@ class MetDriveAgent:
             raise CheckpointError(f"checkpoint {self.checkpoint}: {error}") from error
         self.controller_config = ControllerConfig(step_dt_s=self.spec.policy_dt_s,
                                                   waypoint_dt_s=self.config.waypoint_dt_s, aim_index=aim_index,
-                                                  steer_gain=self.spec.steer_gain)
+                                                  steer_gain=self.spec.steer_gain, start_speed_mps=start_speed_mps)
         self.seed = seed
         self.safety, self.safety_config, self.lidar_brake = safety, safety_config, lidar_brake
         if backend not in ("torch", "onnxruntime"):

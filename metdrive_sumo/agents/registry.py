@@ -34,6 +34,7 @@ class AgentSpec:
     lidar_brake: bool = True  # a learned agent brakes for LiDAR returns along its waypoints (agents.safety)
     ensemble: tuple[Path, ...] = ()  # more checkpoints whose outputs a learned agent averages with its own
     backend: str = "torch"  # what runs a learned agent's network: one of BACKENDS (outputs within 1e-5 of torch's)
+    start_speed_mps: float = ControllerConfig.start_speed_mps  # a learned agent, once stopped, starts at (control.pid)
 
 
 def make_agent(spec: AgentSpec) -> Agent:
@@ -42,8 +43,9 @@ def make_agent(spec: AgentSpec) -> Agent:
     A missing or corrupt checkpoint raises CheckpointError with one clear line.
     """
     if spec.name == "expert":
-        if spec.checkpoint is not None or spec.ensemble or spec.backend != "torch":
-            raise UserError("the expert agent takes no checkpoint and no backend")
+        if (spec.checkpoint is not None or spec.ensemble or spec.backend != "torch"
+                or spec.start_speed_mps != AgentSpec.start_speed_mps):
+            raise UserError("the expert agent takes no checkpoint, backend or start speed")
         from metdrive_sumo.agents.expert import ExpertAgent
 
         return ExpertAgent()
@@ -52,5 +54,6 @@ def make_agent(spec: AgentSpec) -> Agent:
 
         checkpoint = spec.checkpoint if spec.checkpoint is not None else default_checkpoint(spec.name)
         return MetDriveAgent(checkpoint, name=spec.name, safety=spec.safety, aim_index=spec.aim_index,
-                             lidar_brake=spec.lidar_brake, ensemble=spec.ensemble, backend=spec.backend)
+                             lidar_brake=spec.lidar_brake, ensemble=spec.ensemble, backend=spec.backend,
+                             start_speed_mps=spec.start_speed_mps)
     raise UserError(f"unknown agent {spec.name!r} (known: {', '.join(AGENTS)})")

@@ -25,6 +25,10 @@ y left, metres, ``waypoint_dt_s`` apart):
 - creep: after ``stuck_time_s`` (55 s, TransFuser's 1100 frames at 20 Hz) below 0.1 m/s, the
   desired speed is forced to 4 m/s for ``creep_time_s`` (1.5 s), unless ``way_ahead_occupied``
   (TransFuser's LiDAR safety box): then it brakes and the stopped timer restarts (wait it out).
+- standing start (``start_speed_mps`` > 0): once stopped (below 0.1 m/s) it stays braked until the
+  desired speed reaches ``start_speed_mps`` (or a creep begins). Without it, a network that predicts
+  0.4-1 m/s while standing at a red light starts and brakes in turn and so inches across the stop line
+  (results/traffic-lights, standing-start); 0 is TransFuser's rule;
 - ``must_stop`` (the agent's safety rules) brakes fully, except during a creep that began while it
   held: the creep rule is what ends a standoff, so only ``way_ahead_occupied`` holds that one back.
 - ``way_clear`` (the safety rules see nothing ahead and no light to stop for) starts the creep after
@@ -91,6 +95,7 @@ class ControllerConfig:
     clear_stuck_time_s: float = 2.0  # with way_clear
     creep_time_s: float = 1.5
     creep_speed_mps: float = 4.0
+    start_speed_mps: float = 0.0  # once stopped, brake until the desired speed reaches this (0: off)
     # steering along a path: the expert's pure pursuit (agents.expert), its aim measured from the ego's centre
     path_lookahead_m: float = 2.9
     path_lookahead_per_mps: float = 0.25
@@ -105,6 +110,8 @@ class ControllerConfig:
             raise ConfigError(f"steer_gain must be positive, got {self.steer_gain}")
         if self.aim_index < 0:
             raise ConfigError(f"aim_index must be >= 0, got {self.aim_index}")
+        if self.start_speed_mps < 0:
+            raise ConfigError(f"start_speed_mps must be >= 0, got {self.start_speed_mps}")
 
 
 class ControllerState:
@@ -118,6 +125,7 @@ class ControllerState:
         self.stopped_s = 0.0
         self.creep_left_s = 0.0
         self.creep_overrides_stop = False  # the running creep began while must_stop held
+        self.held_at_stop = False  # stopped, and the desired speed has not reached start_speed_mps since
 
 
 @dataclass(frozen=True)
@@ -156,7 +164,11 @@ def waypoints_to_control(waypoints_ego: object, speed_mps: float, state: Control
 
     safety_stop = must_stop and not creeping
     desired_mps = c.creep_speed_mps if creeping else float(np.linalg.norm(points[0] - points[1])) / c.waypoint_dt_s
-    brake = (creep_blocked or safety_stop or desired_mps < c.brake_speed_mps
+    if c.start_speed_mps > 0.0 and speed_mps < c.stopped_speed_mps:
+        state.held_at_stop = True
+    if creeping or desired_mps >= c.start_speed_mps:
+        state.held_at_stop = False
+    brake = (creep_blocked or safety_stop or state.held_at_stop or desired_mps < c.brake_speed_mps
              or speed_mps / desired_mps > c.brake_ratio)
     delta_mps = min(max(desired_mps - speed_mps, 0.0), c.clip_delta_mps)
     throttle = min(max(state.speed.step(delta_mps), 0.0), c.max_throttle)

@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 from metdrive_sumo.agents.registry import AGENTS, DEFAULT_CHECKPOINTS
-from metdrive_sumo.cli_options import UsageError, add_backend_option, add_command, positive_int
+from metdrive_sumo.cli_options import UsageError, add_backend_option, add_command, add_start_speed_option, positive_int
 
 STUDY_FILES = {"traffic-lights": Path(__file__).resolve().parents[2] / "scenarios" / "traffic_lights.toml"}
 
@@ -28,6 +28,7 @@ def add_study_parser(commands: argparse._SubParsersAction) -> None:
     study.add_argument("--checkpoint", nargs="+", default=[], metavar="AGENT=PT",
                        help="a learned agent's weights (default: the shipped ones)")
     add_backend_option(study)
+    add_start_speed_option(study)
     study.add_argument("--families", nargs="+", metavar="NAME", help="only these families (default: all)")
     study.add_argument("--episodes", type=positive_int, metavar="N",
                        help="episodes per family, rotating over its towns and seeds (default: towns x seeds)")
@@ -74,7 +75,8 @@ def study_command(args: argparse.Namespace) -> None:
     console = make_console()
     agents = list(dict.fromkeys(args.agents))
     checkpoints = parse_checkpoints(args.checkpoint, agents)
-    specs = [AgentSpec(name, checkpoints.get(name), backend="torch" if name == "expert" else args.backend)
+    specs = [AgentSpec(name, checkpoints.get(name)) if name == "expert" else
+             AgentSpec(name, checkpoints.get(name), backend=args.backend, start_speed_mps=args.start_speed_mps)
              for name in agents]
     for spec in specs:
         make_agent(spec)  # a bad agent or checkpoint fails here, before any episode

@@ -114,6 +114,7 @@ def run_command(job: Job, agent: dict) -> str:
     words += [f"--ensemble {' '.join(map(str, spec.ensemble))}"] if spec.ensemble else []
     words += [] if spec.safety else ["--no-safety"]
     words += [] if spec.lidar_brake else ["--no-lidar-brake"]
+    words += [f"--start-speed {spec.start_speed_mps:g}"] if spec.start_speed_mps else []
     words.append(f"--aim-index {spec.aim_index:g} --quiet --record {route.route_id}-rep{job.repetition}.mcap")
     return " ".join(words)
 
