@@ -101,7 +101,8 @@ def add_start_speed_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--start-speed", dest="start_speed_mps", type=non_negative_float,
                         default=AgentSpec.start_speed_mps, metavar="MPS",
                         help="a learned agent, once stopped, stays braked until its desired speed reaches this "
-                             "(default 0: TransFuser's rules, which inch a standing car on at 0.4 m/s)")
+                             "(default 0: TransFuser's rules; 1 ran fewer red lights in the light study but "
+                             "halted at green while yielding)")
 
 
 def agent_spec(args: argparse.Namespace) -> AgentSpec:

@@ -25,10 +25,11 @@ y left, metres, ``waypoint_dt_s`` apart):
 - creep: after ``stuck_time_s`` (55 s, TransFuser's 1100 frames at 20 Hz) below 0.1 m/s, the
   desired speed is forced to 4 m/s for ``creep_time_s`` (1.5 s), unless ``way_ahead_occupied``
   (TransFuser's LiDAR safety box): then it brakes and the stopped timer restarts (wait it out).
-- standing start (``start_speed_mps`` > 0): once stopped (below 0.1 m/s) it stays braked until the
-  desired speed reaches ``start_speed_mps`` (or a creep begins). Without it, a network that predicts
-  0.4-1 m/s while standing at a red light starts and brakes in turn and so inches across the stop line
-  (results/traffic-lights, standing-start); 0 is TransFuser's rule;
+- standing start (``start_speed_mps`` > 0; 0, TransFuser's rule, is the default): once stopped (below
+  0.1 m/s) it stays braked until the desired speed reaches ``start_speed_mps`` (or a creep begins).
+  A network that predicts 0.4-1 m/s while standing at a red light otherwise starts and brakes in
+  turn and inches across the stop line; held, the same network also halts at green while it yields
+  (results/traffic-lights: red runs 3 -> 1, stalls at green 0 -> 9 at 1 m/s);
 - ``must_stop`` (the agent's safety rules) brakes fully, except during a creep that began while it
   held: the creep rule is what ends a standoff, so only ``way_ahead_occupied`` holds that one back.
 - ``way_clear`` (the safety rules see nothing ahead and no light to stop for) starts the creep after
