@@ -4,7 +4,12 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import shutil
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import cv2
@@ -363,6 +368,65 @@ def test_cli_collect_writes_one_episode_per_route_and_a_dataset(cli, tmp_path: P
     assert "2 episodes" in done.stdout
     dataset = EpisodeDataset(tmp_path / "data")
     assert [e["seed"] for e in dataset.manifest["episodes"]] == [4, 5] and len(dataset) > 100
+
+
+def recording_workers(pid: int) -> list[int]:
+    """The child processes of ``pid`` that have loaded libsumo: collect's workers."""
+    children = [int(c) for task in Path(f"/proc/{pid}/task").iterdir()
+                for c in (task / "children").read_text().split()]
+    workers = []
+    for child in children:
+        try:
+            if "libsumo" in Path(f"/proc/{child}/maps").read_text():
+                workers.append(child)
+        except (FileNotFoundError, ProcessLookupError):
+            pass
+    return workers
+
+
+def start_collect(folder: Path, routes: int) -> subprocess.Popen[str]:
+    return subprocess.Popen([sys.executable, "-m", "metdrive_sumo.cli", "collect", "--nets", "town02", "--routes",
+                             str(routes), "--route-length", "300", "--traffic", "light", "--seed", "4", "--workers",
+                             "2", "--out", "data"], cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # Ctrl-C on
+
+
+def wait_for(condition, process: subprocess.Popen[str], timeout_s: float = 120.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not condition():
+        assert process.poll() is None, process.communicate()
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(0.05)
+
+
+def test_collect_survives_a_killed_worker_stops_on_ctrl_c_and_resumes_with_the_missing_episodes(
+        tmp_path: Path) -> None:
+    data = tmp_path / "data"
+    process = start_collect(tmp_path, 3)
+    wait_for(lambda: data.is_dir() and any(data.glob(".*.part")) and recording_workers(process.pid), process)
+    os.kill(recording_workers(process.pid)[0], signal.SIGKILL)  # a worker dies mid-episode
+    out, err = process.communicate(timeout=300)
+    assert process.returncode == 0, err
+    assert "worker killed by SIGKILL; recording it again" in out + err
+    assert sorted(p.name for p in data.iterdir()) == [f"town02-00{i}.mcap" for i in range(3)]  # no .part left
+    frames = [len(read_episode(data / f"town02-00{i}.mcap")) for i in range(3)]
+
+    (data / "town02-001.mcap").unlink()
+    (data / "town02-002.mcap").unlink()
+    process = start_collect(tmp_path, 3)
+    wait_for(lambda: any(data.glob(".*.part")), process)
+    os.killpg(process.pid, signal.SIGINT)  # Ctrl-C: the whole process group gets it
+    out, err = process.communicate(timeout=15)
+    assert process.returncode == 130 and "interrupted" in err
+    assert not list(data.glob(".*.part"))  # the stopped episodes left nothing behind
+
+    done = subprocess.run([sys.executable, "-m", "metdrive_sumo.cli", "collect", "--nets", "town02", "--routes", "3",
+                           "--route-length", "300", "--traffic", "light", "--seed", "4", "--workers", "2", "--out",
+                           "data"], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert "(1 on disk)" in done.stdout or "(2 on disk)" in done.stdout or "(3 on disk)" in done.stdout
+    assert [len(read_episode(data / f"town02-00{i}.mcap")) for i in range(3)] == frames  # as recorded at first
 
 
 @pytest.mark.parametrize("args, message", [

@@ -17,7 +17,7 @@ from rich.console import Console
 from metdrive_sumo.ablations.plan import AblationPlan, TrainingRun
 from metdrive_sumo.ablations.tables import finished_jobs, write_tables
 from metdrive_sumo.agents.registry import AgentSpec
-from metdrive_sumo.data.collect import PerturbationConfig, TakeoverConfig, collect, episode_path
+from metdrive_sumo.data.collect import PerturbationConfig, TakeoverConfig, collect, missing_jobs
 from metdrive_sumo.evaluation.runner import RouteJob
 from metdrive_sumo.evaluation.scenario import load_scenario
 from metdrive_sumo.evaluation.suite import evaluate, random_route_jobs, summary_rows, write_summary
@@ -45,7 +45,7 @@ def run_ablations(plan: AblationPlan, *, workers: int, threads: int | None, cons
 
 def _collect_missing(jobs: list[RouteJob], out: Path, takeover: TakeoverConfig | None, workers: int,
                      console: Console, what: str) -> None:
-    missing = [job for job in jobs if not episode_path(out, job, takeover).exists()]
+    missing = missing_jobs(jobs, out, takeover)
     console.print(f"{what}: {len(jobs) - len(missing)} of {len(jobs)} episodes on disk, {len(missing)} to record")
     if missing:
         collect(missing, out, perturbation=None if takeover else PerturbationConfig(), workers=workers,

@@ -1,7 +1,7 @@
 """Expert episodes over many towns, seeds and routes, recorded in parallel worker processes: the dataset.
 
 Each route runs in its own process (libsumo allows one simulation per process) and writes one
-MCAP. With perturbation on, a wrapper injects short seeded bursts of steering offset and noise
+MCAP; a folder that holds some of a collection's episodes gets only the missing ones. With perturbation on, a wrapper injects short seeded bursts of steering offset and noise
 into the executed control (DART-style): the expert's recovery afterwards becomes training data,
 while the frames in and right after a burst are flagged ``perturbed`` so the dataset never uses
 them as labels. With a learner checkpoint (DAgger-style), the learned agent drives seeded stretches
@@ -14,9 +14,11 @@ the closed loop can do the same).
 
 from __future__ import annotations
 
+import logging
 import multiprocessing
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from dataclasses import dataclass
+from collections import Counter, deque
+from dataclasses import asdict, dataclass
+from multiprocessing.connection import Connection, wait
 from pathlib import Path
 from typing import Callable
 
@@ -25,11 +27,15 @@ import sumolib
 
 from metdrive_sumo.agents.base import Agent
 from metdrive_sumo.errors import ConfigError
+from metdrive_sumo.evaluation.pool import death_reason, reap, start_worker_process
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
+from metdrive_sumo.evaluation.worker import record
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors import RigConfig
 from metdrive_sumo.types import Control, Route, Snapshot
 
+
+log = logging.getLogger(__name__)
 
 TRAINING_TOWNS = ("town01", "town03", "town04", "town06", "town07", "town10")  # as the paper; town02/05 held out
 
@@ -196,23 +202,74 @@ def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite", perturba
     return CollectedEpisode(path, recorder.frames, recorder.perturbed_frames, record.duration_game_s, record.status)
 
 
+def missing_jobs(jobs: list[RouteJob], out_dir: Path, takeover: TakeoverConfig | None = None) -> list[RouteJob]:
+    """The jobs whose episode file is not in out_dir (a file there is complete: recordings appear by rename)."""
+    return [job for job in jobs if not episode_path(out_dir, job, takeover).exists()]
+
+
+INFRA_RETRIES = 2  # an episode whose worker process dies is recorded again this many times
+
+
 def collect(jobs: list[RouteJob], out_dir: Path, *, preset: str = "lite", perturbation: PerturbationConfig | None = None,
             workers: int = 2, on_episode: Callable[[RouteJob, CollectedEpisode], None] = lambda job, ep: None,
-            takeover: TakeoverConfig | None = None) -> list[CollectedEpisode]:
-    """Record every job into out_dir, `workers` processes at a time; episodes in job order."""
+            takeover: TakeoverConfig | None = None, retries: int = INFRA_RETRIES) -> list[CollectedEpisode]:
+    """Record every job whose episode is not in out_dir yet, each in a process of its own, `workers` at a
+    time; the episodes recorded, in job order.
+
+    A worker process that dies (segfault, out of memory, ``kill -9``) leaves no file (recordings appear
+    by rename) and its episode is recorded again, up to `retries` times; after that it is reported with
+    a ``Failed - Simulation crashed`` status and the others go on. Ctrl-C stops the workers within
+    seconds; the finished episodes stay, and the same call later records only the missing ones."""
+    from metdrive_sumo.data.recorder import part_path
+
     RigConfig.preset(preset)  # a bad preset fails here, before any process starts
     if workers < 1:
         raise ConfigError(f"collect needs at least one worker, got {workers}")
     out_dir.mkdir(parents=True, exist_ok=True)
+    plain = (str(out_dir), preset, None if perturbation is None else asdict(perturbation),
+             None if takeover is None else asdict(takeover))
+    queue = deque(i for i, job in enumerate(jobs) if not episode_path(out_dir, job, takeover).exists())
     results: dict[int, CollectedEpisode] = {}
+    deaths: Counter[int] = Counter()
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context, max_tasks_per_child=1) as pool:
-        pending: dict[Future[CollectedEpisode], int] = {
-            pool.submit(collect_episode, job, out_dir, preset, perturbation, takeover): i for i, job in enumerate(jobs)}
-        while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for future in done:
-                i = pending.pop(future)
-                results[i] = future.result()
-                on_episode(jobs[i], results[i])
-    return [results[i] for i in range(len(jobs))]
+    running: dict[int, tuple[int, multiprocessing.process.BaseProcess, Connection]] = {}  # sentinel -> task
+    try:
+        while queue or running:
+            while queue and len(running) < workers:
+                i = queue.popleft()
+                process, conn = start_worker_process(context, record, (asdict(jobs[i]), *plain), f"collect {i}")
+                running[process.sentinel] = (i, process, conn)
+            ready = wait([*running, *(conn for _, _, conn in running.values())])
+            for sentinel, (i, process, conn) in [(s, task) for s, task in running.items()
+                                                  if s in ready or task[2] in ready]:
+                episode = _received(conn)  # its episode, or nothing from a process that died
+                del running[sentinel]
+                reap(process, conn)
+                if episode is None:
+                    part_path(episode_path(out_dir, jobs[i], takeover)).unlink(missing_ok=True)
+                    deaths[i] += 1
+                    if deaths[i] <= retries:
+                        log.warning("%s: %s; recording it again", episode_path(out_dir, jobs[i], takeover).name,
+                                    death_reason(process))
+                        queue.appendleft(i)
+                        continue
+                    episode = CollectedEpisode(episode_path(out_dir, jobs[i], takeover), 0, 0, 0.0,
+                                               f"Failed - Simulation crashed ({death_reason(process)}, "
+                                               f"{deaths[i]} times)")
+                results[i] = episode
+                on_episode(jobs[i], episode)
+    finally:
+        for _, process, _ in running.values():
+            process.terminate()
+        for i, process, conn in running.values():
+            reap(process, conn)
+            part_path(episode_path(out_dir, jobs[i], takeover)).unlink(missing_ok=True)
+    return [results[i] for i in sorted(results)]
+
+
+def _received(conn: Connection) -> CollectedEpisode | None:
+    """A finished worker's episode; None if it died without sending one."""
+    try:
+        return conn.recv() if conn.poll() else None
+    except (EOFError, OSError):
+        return None

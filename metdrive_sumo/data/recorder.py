@@ -34,6 +34,11 @@ from metdrive_sumo.types import Control, Snapshot
 from metdrive_sumo.world.sumo import SumoWorld
 
 
+def part_path(path: Path) -> Path:
+    """Where the recording of ``path`` is written until it is complete."""
+    return path.with_name(f".{path.name}.part")
+
+
 class Recorder:
     """Callback writing `path` (.mcap) and/or serving `live`: sensors, poses, scene and states at the policy rate.
 
@@ -51,7 +56,7 @@ class Recorder:
         self.jpeg_quality = jpeg_quality
         self.frames = self.perturbed_frames = 0
         self._writer: foxglove.mcap.MCAPWriter | None = None
-        self._part = None if self.path is None else self.path.with_name(f".{self.path.name}.part")
+        self._part = None if self.path is None else part_path(self.path)
 
     def __enter__(self) -> Recorder:
         return self

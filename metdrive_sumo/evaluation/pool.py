@@ -138,21 +138,23 @@ class LocalPool:
         elif task.process.is_alive():
             return False
         reap(task.process, task.conn)
-        code = task.process.exitcode
-        reason = f"worker killed by {signal.Signals(-code).name}" if code < 0 else \
-            f"worker exited with code {code} and no result"
-        ledger.fail(task.job.id, task.attempt, reason)
+        ledger.fail(task.job.id, task.attempt, death_reason(task.process))
         return True
 
 
 def start_job_process(context: multiprocessing.context.SpawnContext, job: Job, agent: dict, live_hz: float = 0.0,
                       frames: dict | None = None) -> tuple[multiprocessing.process.BaseProcess, Connection]:
-    """A process driving `job` (body: `worker.work`), started with SIGINT ignored and bound to this
-    process's life, and the end of the pipe its record (and, with `live_hz`, its live samples; with
-    `frames`, the count of frames it sent to watchers) arrive on."""
+    """A process driving `job` (body: `worker.work`) and the end of the pipe its record (and, with
+    `live_hz`, its live samples; with `frames`, the count of frames it sent to watchers) arrive on."""
+    return start_worker_process(context, work, (job.to_json(), agent, live_hz, frames), f"route {job.id}")
+
+
+def start_worker_process(context: multiprocessing.context.SpawnContext, target: Callable, args: tuple,
+                         name: str) -> tuple[multiprocessing.process.BaseProcess, Connection]:
+    """A process running ``target(sender, this process's pid, *args)``, started with SIGINT ignored and
+    bound to this process's life, and the receiving end of its pipe."""
     receiver, sender = context.Pipe(duplex=False)
-    process = context.Process(target=work, args=(sender, os.getpid(), job.to_json(), agent, live_hz, frames),
-                              name=f"route {job.id}", daemon=True)
+    process = context.Process(target=target, args=(sender, os.getpid(), *args), name=name, daemon=True)
     if threading.current_thread() is threading.main_thread():
         handler = signal.signal(signal.SIGINT, signal.SIG_IGN)  # the child starts with SIGINT ignored
         try:
@@ -163,6 +165,13 @@ def start_job_process(context: multiprocessing.context.SpawnContext, job: Job, a
         process.start()
     sender.close()
     return process, receiver
+
+
+def death_reason(process: multiprocessing.process.BaseProcess) -> str:
+    """Why a reaped worker process ended without a result."""
+    code = process.exitcode
+    return f"worker killed by {signal.Signals(-code).name}" if code < 0 else \
+        f"worker exited with code {code} and no result"
 
 
 def reap(process: multiprocessing.process.BaseProcess, conn: Connection) -> None:

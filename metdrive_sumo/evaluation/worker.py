@@ -1,4 +1,5 @@
-"""The body of a local worker process: bound to its parent's life from its first instant, it drives one job.
+"""The bodies of local worker processes: bound to its parent's life from its first instant, each drives
+one job (`work`) or records one collect episode (`record`).
 
 Nothing heavy is imported at the top of this module, so the parent-death signal is armed before
 libsumo, numpy or torch load (seconds on a busy machine) and a worker never outlives a killed parent.
@@ -56,3 +57,20 @@ def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: flo
     conn.close()
     for publisher in publishers:
         publisher.close()
+
+
+def record(conn: Connection, parent_pid: int, job: dict, out_dir: str, preset: str, perturbation: dict | None,
+           takeover: dict | None) -> None:
+    """Record one collect episode (`data.collect.collect_episode`; the RouteJob and the configurations as
+    their fields) and send its CollectedEpisode; Ctrl-C is the parent's to handle."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    die_with_parent(parent_pid)
+    from pathlib import Path
+
+    from metdrive_sumo.data.collect import PerturbationConfig, TakeoverConfig, collect_episode
+    from metdrive_sumo.evaluation.runner import RouteJob
+
+    conn.send(collect_episode(RouteJob(**job), Path(out_dir), preset,
+                              None if perturbation is None else PerturbationConfig(**perturbation),
+                              None if takeover is None else TakeoverConfig(**takeover)))
+    conn.close()

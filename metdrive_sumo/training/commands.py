@@ -79,7 +79,7 @@ def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from metdrive_sumo.data.collect import CollectedEpisode, PerturbationConfig, TakeoverConfig, collect
+    from metdrive_sumo.data.collect import CollectedEpisode, PerturbationConfig, TakeoverConfig, collect, missing_jobs
     from metdrive_sumo.evaluation.runner import RouteJob
     from metdrive_sumo.evaluation.suite import random_route_jobs
     from metdrive_sumo.world.towns import resolve_net
@@ -96,7 +96,11 @@ def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float
         takeover = TakeoverConfig(str(learner))
     jobs = random_route_jobs(nets, routes, route_length_m, traffic, seed)
     driver = f"{'perturbed ' if perturb else ''}expert" + (f" taking turns with {learner}" if takeover else "")
-    console.print(f"{len(jobs)} episodes, {preset} sensors, {traffic} traffic, "
+    missing = missing_jobs(jobs, out, takeover)
+    if not missing:
+        console.print(f"all {len(jobs)} episodes are in {out}: nothing to record")
+        return
+    console.print(f"{len(jobs)} episodes ({len(jobs) - len(missing)} on disk), {preset} sensors, {traffic} traffic, "
                   f"{driver}, {workers} workers -> {out}")
     started_s, totals = time.perf_counter(), {"sim_s": 0.0, "frames": 0, "perturbed": 0}
     progress = Progress(TextColumn("[bold]collect"), BarColumn(), MofNCompleteColumn(),
@@ -111,11 +115,12 @@ def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float
         progress.update(task, advance=1, status=f"{totals['sim_s']:.0f} s simulated")
 
     with progress:
-        task = progress.add_task("collect", total=len(jobs), status="")
-        collect(jobs, out, preset=preset, perturbation=PerturbationConfig() if perturb else None, workers=workers,
-                on_episode=on_episode, takeover=takeover)
+        task = progress.add_task("collect", total=len(missing), status="")
+        episodes = collect(jobs, out, preset=preset, perturbation=PerturbationConfig() if perturb else None,
+                           workers=workers, on_episode=on_episode, takeover=takeover)
     wall_s = time.perf_counter() - started_s
-    console.print(f"{len(jobs)} episodes, {totals['frames']} frames ({totals['perturbed']} perturbed), "
+    recorded = [episode for episode in episodes if episode.path.exists()]
+    console.print(f"{len(recorded)} episodes recorded ({len(episodes) - len(recorded)} failed), {totals['frames']} frames ({totals['perturbed']} perturbed), "
                   f"{totals['sim_s']:.0f} s simulated in {wall_s:.0f} s wall "
                   f"({totals['sim_s'] / wall_s:.1f}x real time)")
     console.print(f"episodes: {out}")
