@@ -39,7 +39,7 @@ def test_nets_list_shows_every_town(cli, tmp_path: Path) -> None:
     (("--net", "town02", "--route-length", "1000000"), "route"),
     (("--net", "town02", "--aim-index", "-1"), "aim_index must be >= 0"),
     (("--net", "town02", "--start-speed", "-1"), "--start-speed: must be >= 0"),
-    (("--net", "town02", "--agent", "expert", "--start-speed", "1"), "expert agent takes no checkpoint, backend or start"),
+    (("--net", "town02", "--agent", "expert", "--start-speed", "1"), "no checkpoint, backend or start speed"),
 ])
 def test_bad_input_gives_one_error_line_and_no_results(bad_input, tmp_path: Path, args: tuple[str, ...],
                                                        message: str) -> None:

@@ -1,8 +1,9 @@
 """Expert episodes over many towns, seeds and routes, recorded in parallel worker processes: the dataset.
 
 Each route runs in its own process (libsumo allows one simulation per process) and writes one
-MCAP; a folder that holds some of a collection's episodes gets only the missing ones. With perturbation on, a wrapper injects short seeded bursts of steering offset and noise
-into the executed control (DART-style): the expert's recovery afterwards becomes training data,
+MCAP; a folder that holds some of a collection's episodes gets only the missing ones. With
+perturbation on, a wrapper injects short seeded bursts of steering offset and noise into the
+executed control (DART-style): the expert's recovery afterwards becomes training data,
 while the frames in and right after a burst are flagged ``perturbed`` so the dataset never uses
 them as labels. With a learner checkpoint (DAgger-style), the learned agent drives seeded stretches
 and the expert takes over between them: the learner's frames are flagged ``perturbed`` and the
