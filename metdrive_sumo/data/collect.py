@@ -247,16 +247,15 @@ def collect(jobs: list[RouteJob], out_dir: Path, *, preset: str = "lite", pertur
                 del running[sentinel]
                 reap(process, conn)
                 if episode is None:
-                    part_path(episode_path(out_dir, jobs[i], takeover)).unlink(missing_ok=True)
+                    path, reason = episode_path(out_dir, jobs[i], takeover), death_reason(process)
+                    part_path(path).unlink(missing_ok=True)
                     deaths[i] += 1
                     if deaths[i] <= retries:
-                        log.warning("%s: %s; recording it again", episode_path(out_dir, jobs[i], takeover).name,
-                                    death_reason(process))
+                        log.warning("%s: %s; recording it again", path.name, reason)
                         queue.appendleft(i)
                         continue
-                    episode = CollectedEpisode(episode_path(out_dir, jobs[i], takeover), 0, 0, 0.0,
-                                               f"Failed - Simulation crashed ({death_reason(process)}, "
-                                               f"{deaths[i]} times)")
+                    episode = CollectedEpisode(path, 0, 0, 0.0,
+                                               f"Failed - Simulation crashed ({reason}, {deaths[i]} times)")
                 results[i] = episode
                 on_episode(jobs[i], episode)
     finally:

@@ -121,7 +121,8 @@ def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float
     wall_s = time.perf_counter() - started_s
     recorded = [episode for episode in episodes if episode.path.exists()]
     console.print(f"{len(recorded)} episodes recorded ({len(episodes) - len(recorded)} failed), "
-                  f"{totals['frames']} frames ({totals['perturbed']} perturbed), {totals['sim_s']:.0f} s simulated in {wall_s:.0f} s wall "
+                  f"{totals['frames']} frames ({totals['perturbed']} perturbed), "
+                  f"{totals['sim_s']:.0f} s simulated in {wall_s:.0f} s wall "
                   f"({totals['sim_s'] / wall_s:.1f}x real time)")
     console.print(f"episodes: {out}")
 
