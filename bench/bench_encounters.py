@@ -14,18 +14,19 @@ import statistics
 import time
 
 from metdrive_sumo.agents.expert import ExpertAgent
-from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
+from metdrive_sumo.evaluation.runner import prepare, run_route
 from metdrive_sumo.studies.encounters import EncounterLog
+
+from route_options import add_route_options, route_job
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--net", default="town02")
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--route-length", type=float, default=1000.0)
+    add_route_options(parser)
     parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
-    job = RouteJob(net=args.net, seed=args.seed, route_length_m=args.route_length, traffic="dense")
+    job = route_job(args, args.net)
     context = prepare(job)
     walls: dict[str, list[float]] = {"bare": [], "encounter log": []}
     encounters = 0

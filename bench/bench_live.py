@@ -35,6 +35,8 @@ from metdrive_sumo.data.live import LiveServer
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 
+from route_options import add_route_options, route_job
+
 
 def viewer(url: str, stall: bool) -> None:
     """A Foxglove client: subscribe to every advertised channel, then read until the server closes
@@ -119,9 +121,7 @@ def timed_route(job: RouteJob, live: bool, record: Path | None, viewer_mode: str
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--net", default="town02")
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--route-length", type=float, default=600.0)
-    parser.add_argument("--traffic", default="dense")
+    add_route_options(parser, route_length_m=600.0)
     parser.add_argument("--repeats", type=int, default=2, help="runs of each variant; the least CPU time counts")
     parser.add_argument("--burst", type=int, default=20_000, help="messages of the burst")
     parser.add_argument("--viewer", metavar="URL", help=argparse.SUPPRESS)
@@ -130,7 +130,7 @@ def main() -> None:
     if args.viewer:
         return viewer(args.viewer, args.stall)
 
-    job = RouteJob(net=args.net, seed=args.seed, route_length_m=args.route_length, traffic=args.traffic)
+    job = route_job(args, args.net)
     scratch = Path(tempfile.mkdtemp(prefix="bench-live-"))
     variants = [("bare loop", False, False, None), ("--record", False, True, None),
                 ("--live, no viewer", True, False, None), ("--live, one viewer", True, False, "reading"),

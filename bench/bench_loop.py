@@ -33,6 +33,8 @@ from metdrive_sumo.sensors.rig import SensorRig
 from metdrive_sumo.types import Control, Snapshot
 from metdrive_sumo.world.sumo import SumoWorld
 
+from route_options import add_route_options, route_job
+
 REPLAY_EVERY = 10  # policy steps
 
 
@@ -100,19 +102,18 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--agent", default="metdrive", choices=["metdrive", "expert"])
     parser.add_argument("--towns", nargs="+", default=["town02", "town05"])
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--route-length", type=float, default=1000.0)
+    add_route_options(parser)
     parser.add_argument("--backend", default="torch", choices=BACKENDS, help="what runs the network")
     args = parser.parse_args()
     use_driving_threads()
     backend = f", backend {args.backend}" if args.agent == "metdrive" else ""
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} torch thread, agent {args.agent}{backend}, dense traffic, seed {args.seed}, {args.route_length:.0f} m routes")
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} torch thread, agent {args.agent}{backend}, {args.traffic} traffic, seed {args.seed}, {args.route_length:.0f} m routes")
     parts = ("SUMO", "snapshot", "rig", "inputs", "forward", "safety", "control", "rest")
     print(f"\n{'town':7} {'veh':>4} {'sim s':>6} {'wall s':>6} {'x real':>6} | ms per policy step: "
           + " ".join(f"{p:>8}" for p in parts) + f" {'total':>6} | isolated: {'fwd':>5} {'rig':>5} | loop/bare"
           + " | forward CPU ms: loop isolated")
     for town in args.towns:
-        job = RouteJob(net=town, seed=args.seed, route_length_m=args.route_length, traffic="dense")
+        job = route_job(args, town)
         context = prepare(job)
         spec = AgentSpec(name=args.agent, backend=args.backend) if args.agent == "metdrive" else AgentSpec(args.agent)
         keep, agent = _KeepWorld(), _Recorded(make_agent(spec))

@@ -27,6 +27,8 @@ from metdrive_sumo.evaluation.suite import random_route_jobs
 from metdrive_sumo.sensors import RigConfig, SensorRig, TownGeometry
 from metdrive_sumo.types import Snapshot
 
+from route_options import add_route_options, route_job
+
 
 class RenderSensors:
     """Renders camera and LiDAR on the snapshots the agent acts on (every second step at 10 Hz)."""
@@ -58,8 +60,7 @@ def timed_route(job: RouteJob, callbacks: list) -> tuple[float, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--towns", nargs="+", default=["town02", "town05"])
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--route-length", type=float, default=1000.0)
+    add_route_options(parser)
     parser.add_argument("--collect-nets", nargs="+", default=["town01", "town03"])
     parser.add_argument("--collect-routes", type=int, default=2)
     parser.add_argument("--workers", type=int, default=2)
@@ -71,7 +72,7 @@ def main() -> None:
     scratch = Path(tempfile.mkdtemp(prefix="bench-recording-"))
     try:
         for town in args.towns:
-            job = RouteJob(net=town, seed=args.seed, route_length_m=args.route_length, traffic="dense")
+            job = route_job(args, town)
             bare_s, sim_s = timed_route(job, [])
             sensors_s, _ = timed_route(job, [RenderSensors()])
             path = scratch / f"{town}.mcap"
@@ -83,7 +84,7 @@ def main() -> None:
                   f"{(recorded_s - sensors_s) / frames * 1e3:14.2f} {path.stat().st_size / 1e6:6.1f}")
 
         out = args.out or scratch / "collect"
-        jobs = random_route_jobs(args.collect_nets, args.collect_routes, args.route_length, "dense", args.seed)
+        jobs = random_route_jobs(args.collect_nets, args.collect_routes, args.route_length, args.traffic, args.seed)
         started_s = time.perf_counter()
         episodes = collect(jobs, out, preset="lite", workers=args.workers)
         wall_s = time.perf_counter() - started_s

@@ -30,6 +30,8 @@ from metdrive_sumo.distributed import keys
 from metdrive_sumo.distributed.frames import FramePublisher
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 
+from route_options import add_route_options, route_job
+
 PORT = 17690
 KEY = keys.key("bench", "frames", "worker", "suite/0/rep0")
 
@@ -91,9 +93,7 @@ def timed_job(job: RouteJob, frames_hz: float | None, watcher_mode: str | None) 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--net", default="town02")
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--route-length", type=float, default=600.0)
-    parser.add_argument("--traffic", default="dense")
+    add_route_options(parser, route_length_m=600.0)
     parser.add_argument("--frames-hz", type=float, default=2.0, help="the worker's --frames-hz")
     parser.add_argument("--repeats", type=int, default=2, help="runs of each variant; the least CPU time counts")
     parser.add_argument("--router", type=int, help=argparse.SUPPRESS)
@@ -104,7 +104,7 @@ def main() -> None:
     if args.watcher:
         return watcher(args.watcher)
 
-    job = RouteJob(net=args.net, seed=args.seed, route_length_m=args.route_length, traffic=args.traffic)
+    job = route_job(args, args.net)
     hub = side_process("--router", str(PORT))
     variants = [("bare job", None, None), ("frames, no watcher", args.frames_hz, None),
                 ("frames, one watcher", args.frames_hz, "reading"),

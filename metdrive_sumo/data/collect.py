@@ -203,9 +203,14 @@ def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite", perturba
     return CollectedEpisode(path, recorder.frames, recorder.perturbed_frames, record.duration_game_s, record.status)
 
 
+def is_recorded(job: RouteJob, out_dir: Path, takeover: TakeoverConfig | None = None) -> bool:
+    """Whether job's episode file is in out_dir (a file there is complete: recordings appear by rename)."""
+    return episode_path(out_dir, job, takeover).exists()
+
+
 def missing_jobs(jobs: list[RouteJob], out_dir: Path, takeover: TakeoverConfig | None = None) -> list[RouteJob]:
-    """The jobs whose episode file is not in out_dir (a file there is complete: recordings appear by rename)."""
-    return [job for job in jobs if not episode_path(out_dir, job, takeover).exists()]
+    """The jobs whose episode is not recorded in out_dir yet."""
+    return [job for job in jobs if not is_recorded(job, out_dir, takeover)]
 
 
 INFRA_RETRIES = 2  # an episode whose worker process dies is recorded again this many times
@@ -229,7 +234,7 @@ def collect(jobs: list[RouteJob], out_dir: Path, *, preset: str = "lite", pertur
     out_dir.mkdir(parents=True, exist_ok=True)
     plain = (str(out_dir), preset, None if perturbation is None else asdict(perturbation),
              None if takeover is None else asdict(takeover))
-    queue = deque(i for i, job in enumerate(jobs) if not episode_path(out_dir, job, takeover).exists())
+    queue = deque(i for i, job in enumerate(jobs) if not is_recorded(job, out_dir, takeover))
     results: dict[int, CollectedEpisode] = {}
     deaths: Counter[int] = Counter()
     context = multiprocessing.get_context("spawn")
