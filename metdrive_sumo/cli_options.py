@@ -88,6 +88,7 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
                              "(default: on; it raised the shipped agent's held-out DS from 75.6 to 81.6)")
     add_backend_option(parser)
     add_start_speed_option(parser)
+    add_light_threshold_option(parser)
 
 
 def add_backend_option(parser: argparse.ArgumentParser) -> None:
@@ -105,9 +106,22 @@ def add_start_speed_option(parser: argparse.ArgumentParser) -> None:
                              "halted at green while yielding)")
 
 
+def probability(text: str) -> float:
+    value = float(text)
+    if not 0 < value < 1:
+        raise argparse.ArgumentTypeError(f"must be between 0 and 1, got {text}")
+    return value
+
+
+def add_light_threshold_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--light-threshold", type=probability, default=AgentSpec.light_threshold, metavar="P",
+                        help="a learned agent with a light head stops while the head's probability of a light to "
+                             f"stop for is above P (default {AgentSpec.light_threshold:g})")
+
+
 def agent_spec(args: argparse.Namespace) -> AgentSpec:
     return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index, args.lidar_brake, tuple(args.ensemble),
-                     args.backend, args.start_speed_mps)
+                     args.backend, args.start_speed_mps, args.light_threshold)
 
 
 def add_traffic_options(parser: argparse.ArgumentParser) -> None:

@@ -109,9 +109,9 @@ def test_bad_checkpoints_give_one_clear_error(tmp_path: Path) -> None:
         make_agent(AgentSpec("metdrive", _bad_spec_checkpoint(tmp_path)))
     with pytest.raises(ValueError, match="takes no checkpoint"):
         make_agent(AgentSpec("expert", tmp_path / "good.pt"))
-    with pytest.raises(ValueError, match="takes no checkpoint, backend or start speed"):
+    with pytest.raises(ValueError, match="takes no checkpoint, backend, start speed or light threshold"):
         make_agent(AgentSpec("expert", backend="onnxruntime"))
-    with pytest.raises(ValueError, match="takes no checkpoint, backend or start speed"):
+    with pytest.raises(ValueError, match="takes no checkpoint, backend, start speed or light threshold"):
         make_agent(AgentSpec("expert", start_speed_mps=1.0))
     with pytest.raises(ValueError, match="unknown backend"):
         make_agent(AgentSpec("metdrive", tmp_path / "good.pt", backend="tensorrt"))

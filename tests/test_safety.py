@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -9,6 +10,7 @@ import pytest
 import torch
 
 from metdrive_sumo.agents.metdrive import MetDriveAgent
+from metdrive_sumo.agents.registry import AgentSpec, make_agent
 from metdrive_sumo.agents.safety import (SafetyConfig, corridor_mask, lidar_evidence, lidar_obstacle_in_corridor,
                                         obstacle_in_corridor)
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
@@ -134,3 +136,16 @@ def test_a_predicted_light_brakes_the_agent_and_an_unconfirmed_obstacle_does_not
             run_route(job, agent, [log])
         stopped = [r.safety_stop for r in log.results]
         assert all(stopped) if safety and stops else not any(stopped)
+
+
+@pytest.mark.parametrize("light_threshold, stops", [(0.5, True), (0.8, False)])
+def test_the_light_threshold_decides_which_predicted_lights_stop_the_agent(
+        tmp_path: Path, light_threshold: float, stops: bool) -> None:
+    """A light head that says 70 % stops an agent made with `--light-threshold 0.5`, not one with 0.8."""
+    checkpoint = aux_checkpoint(tmp_path / "aux.pt", occupancy_bias=-10.0, light_bias=math.log(0.7 / 0.3))
+    agent = make_agent(AgentSpec("metdrive", checkpoint, light_threshold=light_threshold))
+    log = Results(agent, 10)
+    with pytest.raises(EpisodeCut):
+        run_route(RouteJob(net="town02", seed=1, route_length_m=200.0, traffic="empty"), agent, [log])
+    assert float(agent.last_outputs["light"][0]) == pytest.approx(0.7, abs=1e-5)
+    assert all(r.safety_stop == stops for r in log.results)

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from metdrive_sumo.agents.base import Agent
+from metdrive_sumo.agents.safety import SafetyConfig
 from metdrive_sumo.control.pid import ControllerConfig
 from metdrive_sumo.errors import UserError
 
@@ -35,6 +36,7 @@ class AgentSpec:
     ensemble: tuple[Path, ...] = ()  # more checkpoints whose outputs a learned agent averages with its own
     backend: str = "torch"  # what runs a learned agent's network: one of BACKENDS (outputs within 1e-5 of torch's)
     start_speed_mps: float = ControllerConfig.start_speed_mps  # a learned agent, once stopped, starts at (control.pid)
+    light_threshold: float = SafetyConfig.light_threshold  # a light head's probability above which it stops (agents.safety)
 
 
 def make_agent(spec: AgentSpec) -> Agent:
@@ -44,8 +46,8 @@ def make_agent(spec: AgentSpec) -> Agent:
     """
     if spec.name == "expert":
         if (spec.checkpoint is not None or spec.ensemble or spec.backend != "torch"
-                or spec.start_speed_mps != AgentSpec.start_speed_mps):
-            raise UserError("the expert agent takes no checkpoint, backend or start speed")
+                or spec.start_speed_mps != AgentSpec.start_speed_mps or spec.light_threshold != AgentSpec.light_threshold):
+            raise UserError("the expert agent takes no checkpoint, backend, start speed or light threshold")
         from metdrive_sumo.agents.expert import ExpertAgent
 
         return ExpertAgent()
@@ -55,5 +57,6 @@ def make_agent(spec: AgentSpec) -> Agent:
         checkpoint = spec.checkpoint if spec.checkpoint is not None else default_checkpoint(spec.name)
         return MetDriveAgent(checkpoint, name=spec.name, safety=spec.safety, aim_index=spec.aim_index,
                              lidar_brake=spec.lidar_brake, ensemble=spec.ensemble, backend=spec.backend,
-                             start_speed_mps=spec.start_speed_mps)
+                             start_speed_mps=spec.start_speed_mps,
+                             safety_config=SafetyConfig(light_threshold=spec.light_threshold))
     raise UserError(f"unknown agent {spec.name!r} (known: {', '.join(AGENTS)})")

@@ -21,6 +21,7 @@ from mcap.exceptions import McapError
 from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoderFactory
 
+from metdrive_sumo.agents.registry import AgentSpec
 from metdrive_sumo.atomic import write_text_atomic
 from metdrive_sumo.data.episode import _actor_boxes
 from metdrive_sumo.data.topics import EGO, LIGHT, SCENE
@@ -115,6 +116,7 @@ def run_command(job: Job, agent: dict) -> str:
     words += [] if spec.safety else ["--no-safety"]
     words += [] if spec.lidar_brake else ["--no-lidar-brake"]
     words += [f"--start-speed {spec.start_speed_mps:g}"] if spec.start_speed_mps else []
+    words += [f"--light-threshold {spec.light_threshold:g}"] if spec.light_threshold != AgentSpec.light_threshold else []
     words.append(f"--aim-index {spec.aim_index:g} --quiet --record {route.route_id}-rep{job.repetition}.mcap")
     return " ".join(words)
 
