@@ -21,7 +21,7 @@ from metdrive_sumo.evaluation.suite import TRAFFIC_SEED_RULE, suite_jobs
 
 # seed 2's route is the longest by far, so it is mid-route when seed 1's ends, even on a busy machine
 SUITE = "traffic = 'light'\n" + "".join(f"[[route]]\nnet = 'town02'\nseed = {seed}\nlength_m = {length_m}\n"
-                                        for seed, length_m in ((1, 150.0), (2, 500.0), (3, 150.0)))
+                                        for seed, length_m in ((1, 150.0), (2, 1000.0), (3, 150.0)))
 JOBS = 3
 # `metdrive-sumo eval`, run from -c: a worker process then imports only what it needs, not the CLI's
 # main module again (its imports cost a few seconds per worker)
