@@ -36,7 +36,7 @@ class AgentSpec:
     ensemble: tuple[Path, ...] = ()  # more checkpoints whose outputs a learned agent averages with its own
     backend: str = "torch"  # what runs a learned agent's network: one of BACKENDS (outputs within 1e-5 of torch's)
     start_speed_mps: float = ControllerConfig.start_speed_mps  # a learned agent, once stopped, starts at (control.pid)
-    light_threshold: float = SafetyConfig.light_threshold  # a light head's probability above which it stops (agents.safety)
+    light_threshold: float = SafetyConfig.light_threshold  # a light head's probability that stops it (agents.safety)
 
 
 def make_agent(spec: AgentSpec) -> Agent:
@@ -46,7 +46,8 @@ def make_agent(spec: AgentSpec) -> Agent:
     """
     if spec.name == "expert":
         if (spec.checkpoint is not None or spec.ensemble or spec.backend != "torch"
-                or spec.start_speed_mps != AgentSpec.start_speed_mps or spec.light_threshold != AgentSpec.light_threshold):
+                or spec.start_speed_mps != AgentSpec.start_speed_mps
+                or spec.light_threshold != AgentSpec.light_threshold):
             raise UserError("the expert agent takes no checkpoint, backend, start speed or light threshold")
         from metdrive_sumo.agents.expert import ExpertAgent
 

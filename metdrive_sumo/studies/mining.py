@@ -116,7 +116,8 @@ def run_command(job: Job, agent: dict) -> str:
     words += [] if spec.safety else ["--no-safety"]
     words += [] if spec.lidar_brake else ["--no-lidar-brake"]
     words += [f"--start-speed {spec.start_speed_mps:g}"] if spec.start_speed_mps else []
-    words += [f"--light-threshold {spec.light_threshold:g}"] if spec.light_threshold != AgentSpec.light_threshold else []
+    if spec.light_threshold != AgentSpec.light_threshold:
+        words.append(f"--light-threshold {spec.light_threshold:g}")
     words.append(f"--aim-index {spec.aim_index:g} --quiet --record {route.route_id}-rep{job.repetition}.mcap")
     return " ".join(words)
 

@@ -11,10 +11,10 @@ from pathlib import Path
 
 import numpy as np
 
-from metdrive_sumo.studies.tables import load_episodes
+from metdrive_sumo.studies.tables import FAILURE_KINDS, load_episodes
 from metdrive_sumo.studies.verdicts import RED_LETTERS
 
-KINDS = ("red encounter", "ran_red", "late_on_amber", "stalled_at_green", "late_start", "oscillating")
+KINDS = ("red encounter", *FAILURE_KINDS)
 
 
 def staged_kinds(run_dir: Path, agent: str) -> dict[str, tuple[str, tuple[str, ...]]]:
