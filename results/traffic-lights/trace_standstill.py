@@ -1,7 +1,7 @@
 """Trace a learned agent's standstills in one staged light episode: every 0.5 s while the ego stands,
 its light's state, what the controller and the light head said, and the road users within the
-clear-way cone of agents.safety (30 m, 35 degrees of the heading; wider here, 40 degrees, to show
-what is just outside it) with their distance, bearing (left positive) and speed.
+clear-way cone of branch ``light-gate``'s agents.safety (30 m, 35 degrees of the heading; wider here,
+40 degrees, to show what is just outside it) with their distance, bearing (left positive) and speed.
 
     python results/traffic-lights/trace_standstill.py FAMILY EPISODE_ID CHECKPOINT \
         [--seed 0] [--light-threshold 0.8]
@@ -16,6 +16,7 @@ import math
 import libsumo as traci
 
 from metdrive_sumo.agents.registry import AgentSpec, make_agent
+from metdrive_sumo.data.features import to_ego_frame
 from metdrive_sumo.studies.traffic_lights import run_study_job, study_jobs
 
 CONE_RANGE_M, CONE_HALF_ANGLE_DEG = 30.0, 40.0
@@ -45,10 +46,7 @@ class StandstillTrace:
             for actor_id in domain.getIDList():
                 if actor_id == "ego":
                     continue
-                x_m, y_m = domain.getPosition(actor_id)
-                dx_m, dy_m = x_m - ego.x_m, y_m - ego.y_m
-                forward_m = math.cos(ego.heading_rad) * dx_m + math.sin(ego.heading_rad) * dy_m
-                left_m = -math.sin(ego.heading_rad) * dx_m + math.cos(ego.heading_rad) * dy_m
+                forward_m, left_m = to_ego_frame(domain.getPosition(actor_id), ego.x_m, ego.y_m, ego.heading_rad)
                 distance_m, bearing_deg = math.hypot(forward_m, left_m), math.degrees(math.atan2(left_m, forward_m))
                 if distance_m < CONE_RANGE_M and abs(bearing_deg) < CONE_HALF_ANGLE_DEG:
                     near.append(f"{kind} {actor_id} {distance_m:.0f} m {bearing_deg:+.0f} deg "
@@ -69,7 +67,9 @@ def main() -> None:
     parser.add_argument("--light-threshold", type=float, default=0.5)
     args = parser.parse_args()
     jobs = study_jobs("scenarios/traffic_lights.toml", episodes=20, seed=args.seed, families=[args.family])
-    job = next(j for j in jobs if j.route.route_id == args.episode)
+    job = next((j for j in jobs if j.route.route_id == args.episode), None)
+    if job is None:
+        parser.error(f"no episode {args.episode!r} in family {args.family!r} at seed {args.seed}")
     agent = make_agent(AgentSpec("metdrive", args.checkpoint, light_threshold=args.light_threshold))
     trace = StandstillTrace(agent)
     record, encounters = run_study_job(job, agent, [trace])
