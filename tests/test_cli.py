@@ -41,7 +41,7 @@ def test_nets_list_shows_every_town(cli, tmp_path: Path) -> None:
     (("--net", "town02", "--start-speed", "-1"), "--start-speed: must be >= 0"),
     (("--net", "town02", "--light-threshold", "1.5"), "--light-threshold: must be between 0 and 1"),
     (("--net", "town02", "--agent", "expert", "--start-speed", "1"), "no checkpoint, backend, start speed or light"),
-    (("--net", "town02", "--agent", "expert", "--light-threshold", "0.8"), "no checkpoint, backend, start speed or light"),
+    (("--net", "town02", "--agent", "expert", "--light-threshold", "0.5"), "no checkpoint, backend, start speed or light"),
 ])
 def test_bad_input_gives_one_error_line_and_no_results(bad_input, tmp_path: Path, args: tuple[str, ...],
                                                        message: str) -> None:

@@ -32,7 +32,7 @@ from metdrive_sumo.sensors.lidar import LidarConfig
 @dataclass(frozen=True)
 class SafetyConfig:
     occupancy_threshold: float = 0.5
-    light_threshold: float = 0.5
+    light_threshold: float = 0.8  # chosen on the validation routes (results/lite-checkpoints/log.md)
     corridor_half_width_m: float = 1.2  # from the path's centre line
     margin_m: float = 2.5  # beyond the braking distance, from the front bumper
     decel_mps2: float = 3.0  # for the braking distance

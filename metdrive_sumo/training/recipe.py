@@ -3,7 +3,7 @@
 `metdrive-sumo train`, `metdrive-sumo pipeline` and the Python API (training.train.train_folder,
 training.data.open_training_data, data.dataset.EpisodeDataset) all default to :class:`TrainRecipe`'s
 fields, which are the shipped METDrive-lite chain's first training (results/lite-checkpoints):
-4 epochs at lr 1e-3, a 10-point path head, half the samples re-viewed from beside the recorded pose,
+4 epochs at lr 1e-3, a 10-point path head, a light head at loss weight 1, half the samples re-viewed from beside the recorded pose,
 the history's controls from TransFuser's controller and targets handed on 7.5 m before a junction.
 """
 
@@ -32,7 +32,7 @@ class TrainRecipe:
     variant: str = "metdrive"  # METDrive, a baseline or an ablation (model.config.VARIANTS)
     path_points: int = 10  # points 1 m apart of a path head to steer by; 0: no head, steer by the waypoints
     occupancy_weight: float = 0.0  # loss weight of an auxiliary BEV occupancy head; 0: no head
-    light_weight: float = 0.0  # loss weight of an auxiliary light-hazard head; 0: no head
+    light_weight: float = 1.0  # loss weight of an auxiliary light-hazard head; 0: no head
     model_overrides: dict[str, Any] = field(default_factory=dict)  # other ModelConfig fields
     # the optimisation
     epochs: int = 4
