@@ -4,7 +4,7 @@ clear-way cone of branch ``light-gate``'s agents.safety (30 m, 35 degrees of the
 40 degrees, to show what is just outside it) with their distance, bearing (left positive) and speed.
 
     python results/traffic-lights/trace_standstill.py FAMILY EPISODE_ID CHECKPOINT \
-        [--seed 0] [--light-threshold 0.8]
+        [--seed 0] [--light-threshold P]
 
 for example ``turn-right-pedestrians turn-right-pedestrians-town03-1 CK`` (the seed-0 stall of
 results/traffic-lights/README.md).
@@ -64,7 +64,7 @@ def main() -> None:
     parser.add_argument("episode")
     parser.add_argument("checkpoint")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--light-threshold", type=float, default=0.5)
+    parser.add_argument("--light-threshold", type=float, default=AgentSpec.light_threshold)
     args = parser.parse_args()
     jobs = study_jobs("scenarios/traffic_lights.toml", episodes=20, seed=args.seed, families=[args.family])
     job = next((j for j in jobs if j.route.route_id == args.episode), None)
