@@ -15,11 +15,13 @@ from pathlib import Path
 
 import pytest
 
-from metdrive_sumo.evaluation.report import write_report
+from metdrive_sumo.agents.registry import default_checkpoint
+from metdrive_sumo.evaluation.report import ReportError, write_report
 from metdrive_sumo.evaluation.results import Results, write_results
 from metdrive_sumo.evaluation.route_xml import leaderboard_route_id, route_xml
 from metdrive_sumo.evaluation.runner import RouteJob
 from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, route_scores
+from metdrive_sumo.hashing import file_sha256
 
 
 def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
@@ -84,13 +86,25 @@ def test_folders_with_one_label_are_checkpoints_of_one_variant(evals: Path, tmp_
 
 def test_a_manifest_names_the_column_and_is_cited(evals: Path, tmp_path: Path) -> None:
     folder = shutil.copytree(evals / "metdrive", tmp_path / "run-7")
-    (folder / "manifest.json").write_text(json.dumps({"agent": "metdrive-lite", "checkpoint_sha256": "ab" * 32,
-                                                      "suite_hash": "cd" * 32, "repetitions": 1}))
+    manifest = json.loads((folder / "manifest.json").read_text())
     report = write_report([str(folder)], tmp_path / "out", "metdrive-sumo report")
     (source,) = report["agents"][0]["sources"]
-    assert report["agents"][0]["label"] == "metdrive-lite"
-    assert source["manifest"] == str(folder / "manifest.json") and source["checkpoint_sha256"] == "ab" * 32
-    assert "abababababababab" in (tmp_path / "out" / "report.md").read_text()
+    assert report["agents"][0]["label"] == "metdrive"
+    assert source["manifest"] == str(folder / "manifest.json")
+    assert source["checkpoint_sha256"] == file_sha256(default_checkpoint("metdrive"))
+    assert source["suite_hash"] == manifest["suite"]["sha256"] and source["repetitions"] == 1
+    assert source["checkpoint_sha256"][:16] in (tmp_path / "out" / "report.md").read_text()
+
+
+def test_routes_are_paired_only_where_both_manifests_drive_the_same_route(evals: Path, tmp_path: Path) -> None:
+    other = shutil.copytree(evals / "expert", tmp_path / "expert-other")
+    manifest = json.loads((other / "manifest.json").read_text())
+    manifest["jobs"][0]["route"]["seed"] += 1  # another suite's route under the same id
+    (other / "manifest.json").write_text(json.dumps(manifest))
+    assert write_report([str(evals / "expert"), str(evals / "metdrive")], tmp_path / "a", "r")["paired"]
+    assert write_report([str(other), str(evals / "metdrive")], tmp_path / "b", "r")["paired"] == []
+    with pytest.raises(ReportError, match="different routes named 'town02-0'"):  # as two seeds of one variant
+        write_report([f"v={other}", f"v={evals / 'expert'}"], tmp_path / "c", "r")
 
 
 def test_a_folder_without_results_is_one_error_line_and_no_report(tmp_path: Path, bad_input) -> None:

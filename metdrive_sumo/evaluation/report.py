@@ -66,6 +66,16 @@ class Run:
     drives: tuple[Drive, ...]
     complete: bool  # every results file has all its routes
 
+    @property
+    def route_specs(self) -> dict[str, str]:
+        """Route id -> the route its manifest's jobs drive (canonical JSON, without its place in the
+        suite); empty without a manifest. Equal ids of two suites are the same route only if these agree."""
+        specs: dict[str, str] = {}
+        for job in (self.manifest or {}).get("jobs", []):
+            route = {key: value for key, value in job.get("route", {}).items() if key != "index"}
+            specs.setdefault(str(route.get("route_id", job.get("id"))), json.dumps(route, sort_keys=True))
+        return specs
+
 
 def _drive(record: RouteRecord, folder_name: str) -> Drive:
     match = _REPETITION.search(record.route_id)
@@ -130,11 +140,13 @@ def _by(drives: Sequence[Drive], attribute: str) -> dict:
 
 
 def _manifest_facts(run: Run) -> dict[str, object]:
+    """Where a run came from, as its manifest (evaluation.ledger) says."""
     manifest = run.manifest or {}
+    suite = manifest.get("suite") if isinstance(manifest.get("suite"), dict) else {}
     return {"folder": str(run.folder), "manifest": str(run.folder / "manifest.json") if run.manifest else None,
             "results": [str(p) for p in run.results_paths], "complete": run.complete,
-            "checkpoint_sha256": manifest.get("checkpoint_sha256"), "suite_hash": manifest.get("suite_hash"),
-            "repetitions": manifest.get("repetitions", len(_by(run.drives, "repetition")))}
+            "checkpoint_sha256": (manifest.get("checkpoints_sha256") or [None])[0], "suite_hash": suite.get("sha256"),
+            "repetitions": suite.get("repetitions", len(_by(run.drives, "repetition")))}
 
 
 def variant_summary(label: str, runs: Sequence[Run]) -> dict[str, object]:
@@ -176,12 +188,14 @@ def paired_difference(a: dict[str, float], b: dict[str, float]) -> dict[str, obj
     return {"routes": len(routes), "mean": float(diffs.mean()), "ci95": [float(low), float(high)]}
 
 
-def _suite_hashes(runs: Sequence[Run]) -> set[str]:
-    """The suite hashes the runs' manifests name; runs of one variant must agree."""
-    hashes = {str(run.manifest["suite_hash"]) for run in runs if run.manifest and run.manifest.get("suite_hash")}
-    if len(hashes) > 1:
-        raise ReportError(f"the runs labelled {runs[0].label!r} evaluated different suites ({', '.join(sorted(hashes))})")
-    return hashes
+def _route_specs(runs: Sequence[Run]) -> dict[str, str]:
+    """The routes the runs' manifests drive, by id; runs of one variant must not drive two routes under one id."""
+    specs: dict[str, str] = {}
+    for run in runs:
+        for route, spec in run.route_specs.items():
+            if specs.setdefault(route, spec) != spec:
+                raise ReportError(f"the runs labelled {runs[0].label!r} drive different routes named {route!r}")
+    return specs
 
 
 def build_report(runs: Sequence[Run]) -> dict[str, object]:
@@ -189,13 +203,14 @@ def build_report(runs: Sequence[Run]) -> dict[str, object]:
     labels: dict[str, list[Run]] = {}
     for run in runs:
         labels.setdefault(run.label, []).append(run)
-    suites = {label: _suite_hashes(group) for label, group in labels.items()}
+    specs = {label: _route_specs(group) for label, group in labels.items()}
     agents = [variant_summary(label, group) for label, group in labels.items()]
     paired = []
     for a, b in combinations(agents, 2):
-        if suites[a["label"]] and suites[b["label"]] and suites[a["label"]] != suites[b["label"]]:
-            continue  # their manifests name different suites: equal route ids are not the same routes
-        difference = paired_difference(a["route_ds"], b["route_ds"])
+        specs_a, specs_b = specs[a["label"]], specs[b["label"]]
+        same = {route for route in set(a["route_ds"]) & set(b["route_ds"])  # equal ids of other suites may differ
+                if route not in specs_a or route not in specs_b or specs_a[route] == specs_b[route]}
+        difference = paired_difference({r: a["route_ds"][r] for r in same}, {r: b["route_ds"][r] for r in same})
         if difference is not None:
             paired.append({"a": a["label"], "b": b["label"], **difference})
     return {"agents": agents, "paired": paired, "held_out_towns": list(HELD_OUT_TOWNS)}
