@@ -68,8 +68,8 @@ def data(recorded) -> TrainingData:
 
 
 def plain(**fields) -> TrainRecipe:
-    """A recipe for ``data``'s samples: no path head, no re-viewing, other fields as given."""
-    return TrainRecipe(**{"path_points": 0, "viewpoint_shift": 0.0, **fields})
+    """A recipe for ``data``'s samples: no path or light head, no re-viewing, other fields as given."""
+    return TrainRecipe(**{"path_points": 0, "light_weight": 0.0, "viewpoint_shift": 0.0, **fields})
 
 
 def tiny(data: TrainingData, per_episode: int) -> TrainingData:
