@@ -151,18 +151,16 @@ def start_job_process(context: multiprocessing.context.SpawnContext, job: Job, a
 
 def start_worker_process(context: multiprocessing.context.SpawnContext, target: Callable, args: tuple,
                          name: str) -> tuple[multiprocessing.process.BaseProcess, Connection]:
-    """A process running ``target(sender, this process's pid, *args)``, started with SIGINT ignored and
-    bound to this process's life, and the receiving end of its pipe."""
+    """A process running ``target(sender, this process's pid, *args)``, bound to this process's life, and
+    the receiving end of its pipe. The child starts with SIGINT blocked and its target ignores it
+    (worker.ignore_interrupts); blocked, not ignored, here too, so that a Ctrl-C meanwhile is not lost."""
     receiver, sender = context.Pipe(duplex=False)
     process = context.Process(target=target, args=(sender, os.getpid(), *args), name=name, daemon=True)
-    if threading.current_thread() is threading.main_thread():
-        handler = signal.signal(signal.SIGINT, signal.SIG_IGN)  # the child starts with SIGINT ignored
-        try:
-            process.start()
-        finally:
-            signal.signal(signal.SIGINT, handler)
-    else:
+    mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})  # the child inherits the mask
+    try:
         process.start()
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
     sender.close()
     return process, receiver
 

@@ -23,13 +23,19 @@ def die_with_parent(parent_pid: int) -> None:
         os._exit(1)
 
 
+def ignore_interrupts() -> None:
+    """Ignore Ctrl-C, the parent's to handle, then unblock the SIGINT that start_worker_process blocked."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
 def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: float = 0.0,
          frames: dict | None = None) -> None:
     """Drive the job (`ledger.Job.to_json`, staged if it says so) with a fresh agent (a manifest's "agent")
     and send its record as JSON with its light encounters under "encounters" (with `live_hz`,
     ``{"live": sample}`` messages before it; with `frames`, the arguments of a
     `distributed.frames.FramePublisher`, ``{"frames": count}``); Ctrl-C is the parent's to handle."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    ignore_interrupts()
     die_with_parent(parent_pid)
     from metdrive_sumo.evaluation.ledger import Job, agent_from_json
     from metdrive_sumo.evaluation.pool import drive
@@ -63,7 +69,7 @@ def record(conn: Connection, parent_pid: int, job: dict, out_dir: str, preset: s
            takeover: dict | None) -> None:
     """Record one collect episode (`data.collect.collect_episode`; the RouteJob and the configurations as
     their fields) and send its CollectedEpisode; Ctrl-C is the parent's to handle."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    ignore_interrupts()
     die_with_parent(parent_pid)
     from pathlib import Path
 
