@@ -3,8 +3,9 @@
 `metdrive-sumo train`, `metdrive-sumo pipeline` and the Python API (training.train.train_folder,
 training.data.open_training_data, data.dataset.EpisodeDataset) all default to :class:`TrainRecipe`'s
 fields, which are the shipped METDrive-lite chain's first training (results/lite-checkpoints):
-4 epochs at lr 1e-3, a 10-point path head, a light head at loss weight 1, half the samples re-viewed from beside the recorded pose,
-the history's controls from TransFuser's controller and targets handed on 7.5 m before a junction.
+4 epochs at lr 1e-3, a 10-point path head, a light head at loss weight 1, half the samples re-viewed
+from beside the recorded pose, the history's controls from TransFuser's controller and targets handed
+on 7.5 m before a junction.
 """
 
 from __future__ import annotations

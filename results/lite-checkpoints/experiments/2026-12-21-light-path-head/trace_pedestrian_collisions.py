@@ -3,7 +3,7 @@ before each collision, the ego's speed, lane and controls, what the safety rules
 pedestrians within 12 m.
 
     python results/lite-checkpoints/experiments/2026-12-21-light-path-head/trace_pedestrian_collisions.py \
-        town02 1001 CHECKPOINT [--light-threshold 0.8]
+        town02 1001 CHECKPOINT [--light-threshold P]
 """
 
 import argparse
@@ -49,7 +49,7 @@ def main() -> None:
     parser.add_argument("net")
     parser.add_argument("seed", type=int)
     parser.add_argument("checkpoint")
-    parser.add_argument("--light-threshold", type=float, default=0.5)
+    parser.add_argument("--light-threshold", type=float, default=AgentSpec.light_threshold)
     args = parser.parse_args()
     agent = make_agent(AgentSpec("metdrive", args.checkpoint, light_threshold=args.light_threshold))
     trace = Trace(agent)
