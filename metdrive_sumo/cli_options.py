@@ -167,6 +167,9 @@ def add_recipe_options(parser: argparse.ArgumentParser, with_model: bool = True)
            "this loss weight (TransFuser's auxiliary task; 0: no head)", type=float, metavar="W")
     option("--light-weight", "light_weight", "train an auxiliary head telling a light to stop for ahead, with this "
            "loss weight (0: no head)", type=float, metavar="W")
+    option("--light-green-weight", "light_green_weight", "weigh the light head's loss W times on frames standing at "
+           "a green light's stop line (rare in the data: against reading a standstill as red)", type=float,
+           metavar="W")
     option("--path-points", "path_points", "train a path head predicting N points 1 m apart along the way ahead, and "
            "steer along them (TransFuser++'s path checkpoints; 0: no head, steer by the waypoints)", type=int,
            metavar="N")

@@ -77,6 +77,7 @@ class Actors:
 
 
 RED_LETTERS, YELLOW_LETTERS = "rRu", "yY"  # SUMO signal letters meaning stop, and about to turn red
+GREEN_LETTERS = "gG"  # SUMO signal letters meaning go (g: yield to the priority stream)
 
 
 @dataclass(frozen=True)

@@ -98,6 +98,22 @@ def test_auxiliary_heads_train_the_perception_branch_and_leave_the_driving_outpu
         build_model("lite", "metdrive", **SMALL)(batch, with_aux=True)
 
 
+def test_standing_at_a_green_light_weighs_the_light_loss_and_keeps_the_network() -> None:
+    torch.manual_seed(0)
+    plain = build_model("lite", "metdrive", light_weight=1.0, **SMALL)
+    weighted = build_model("lite", "metdrive", light_weight=1.0, light_standing_green_weight=9.0, **SMALL)
+    assert weighted.config.same_network(plain.config) and weighted.config != plain.config
+    weighted.load_state_dict(plain.state_dict())
+    batch = make_batch(plain.config, 4)
+    batch["light_hazard"] = torch.tensor([0.0, 0.0, 0.0, 1.0])
+    batch["light_green"] = torch.tensor([1.0, 1.0, 0.0, 0.0])  # the first stands at green, the second drives by it
+    batch["speed_mps"] = torch.tensor([0.0, 5.0, 0.0, 0.0])
+    per_sample = [plain.eval().loss({k: v[i:i + 1] for k, v in batch.items()})["light"] for i in range(4)]
+    expected = (9 * per_sample[0] + sum(per_sample[1:])) / 12
+    torch.testing.assert_close(weighted.eval().loss(batch)["light"], expected)
+    torch.testing.assert_close(plain.loss(batch)["light"], sum(per_sample) / 4)
+
+
 @pytest.mark.parametrize("variant", ["metdrive", "transfuser"])
 def test_a_path_head_learns_its_points_only_where_the_label_is_known(variant: str) -> None:
     torch.manual_seed(0)

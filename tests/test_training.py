@@ -13,7 +13,7 @@ from torch.utils.data import Subset
 from metdrive_sumo.agents.expert import ExpertAgent
 from metdrive_sumo.agents.metdrive import MetDriveAgent
 from metdrive_sumo.data.episode import read_episode
-from metdrive_sumo.data.features import COLUMNS, light_hazards, to_ego_frame
+from metdrive_sumo.data.features import COLUMNS, light_greens_near, light_hazards, to_ego_frame
 from metdrive_sumo.data.recorder import Recorder
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.model import CheckpointError, build_model, load_checkpoint, model_config, save_checkpoint
@@ -193,6 +193,10 @@ def test_light_hazard_labels_mark_lights_to_stop_for_just_ahead(recorded, data) 
     labels = np.concatenate([light_hazards(e.states, e.light_states, e.light_distances_m) for e in episodes])
     rows = range(0, len(data.samples), 7)
     assert [data.samples[i]["light_hazard"].item() for i in rows] == [float(labels[data.samples.frames[i]]) for i in rows]
+    greens = light_greens_near(("G", "g", "G", "G", "r"), np.array([5.0, 19.0, 25.0, np.nan, 5.0]))
+    assert greens.tolist() == [True, True, False, False, False]
+    greens = np.concatenate([light_greens_near(e.light_states, e.light_distances_m) for e in episodes])
+    assert [data.samples[i]["light_green"].item() for i in rows] == [float(greens[data.samples.frames[i]]) for i in rows]
 
 
 def test_path_labels_lie_a_metre_apart_along_the_recorded_track(recorded) -> None:
@@ -330,7 +334,7 @@ def test_fine_tuning_starts_from_the_given_weights(data, tmp_path) -> None:
     start, tuned_model = load_checkpoint(first.last_path)[0].state_dict(), load_checkpoint(tuned.last_path)[0]
     assert all(torch.allclose(start[name], value, atol=1e-6) for name, value in tuned_model.named_parameters())
     assert load_checkpoint(tuned.last_path)[2]["settings"]["init_from"] == str(first.last_path)
-    with pytest.raises(CheckpointError, match="model config differs"):
+    with pytest.raises(CheckpointError, match="network differs"):
         train(small, tmp_path / "other", plain(epochs=1, batch_size=4, val_fraction=0.5, variant="transfuser",
                                                init_from=str(first.last_path)), threads=1, quiet=True)
 

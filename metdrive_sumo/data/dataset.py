@@ -18,6 +18,7 @@ camera.bin, camera_index.npy     the recorded JPEG bytes back to back, (N + 1,) 
 bev.bin, bev_index.npy           zstd-compressed (C, H, W) uint8 BEV counts, (N + 1,) offsets
 occupancy.npy                    (N, H / 4, W / 4) uint8 ground-truth actor occupancy (Episode.occupancy)
 light_hazard.npy                 (N,) bool: a light the ego must stop for ahead (features.light_hazards)
+light_green.npy                  (N,) bool: a green light's stop line just ahead (features.light_greens_near)
 ================================ ==================================================================
 
 Every array is memory-mapped, so opening is instant and random access costs one JPEG decode
@@ -53,8 +54,8 @@ import zstandard
 from metdrive_sumo.control.pid import ControllerConfig
 from metdrive_sumo.data.episode import EpisodeInfo, decode_jpeg_rgb, read_episode
 from metdrive_sumo.data.features import (COLUMNS, HISTORY_CONTROLS, camera_input, controller_controls,
-                                         future_path, future_waypoints, history_features, light_hazards, path_end_row,
-                                         smooth_controls, target_point_ego, track_arc_m)
+                                         future_path, future_waypoints, history_features, light_greens_near, light_hazards,
+                                         path_end_row, smooth_controls, target_point_ego, track_arc_m)
 from metdrive_sumo.errors import UserError
 from metdrive_sumo.hashing import file_sha256
 from metdrive_sumo.training.recipe import TrainRecipe
@@ -63,7 +64,7 @@ from metdrive_sumo.world.route import RouteError, route_through, with_target_rul
 from metdrive_sumo.world.sumo import read_net
 from metdrive_sumo.world.towns import NetError, resolve_net
 
-CACHE_FORMAT = 4  # 4: target points re-derived from the rebuilt route
+CACHE_FORMAT = 5  # 4: target points re-derived from the rebuilt route; 5: light_green.npy
 CACHE_DIR = "cache"
 PARTS_DIR = "cache.parts"  # one decoded episode per subfolder, kept across rebuilds of the cache
 
@@ -186,6 +187,7 @@ def _write_part(path: Path, parts: Path, target_rule: str) -> None:
         np.save(staging / "occupancy.npy", np.stack(occupancy))
         np.save(staging / "light_hazard.npy",
                 light_hazards(episode.states, episode.light_states, episode.light_distances_m))
+        np.save(staging / "light_green.npy", light_greens_near(episode.light_states, episode.light_distances_m))
         np.save(staging / "camera_index.npy", np.array(camera_offsets, dtype=np.int64))
         np.save(staging / "bev_index.npy", np.array(bev_offsets, dtype=np.int64))
         info = {"format": CACHE_FORMAT, "target_rule": target_rule, "policy_hz": episode.info.policy_hz,
@@ -220,7 +222,7 @@ def _join_parts(staging: Path, parts: list[Path]) -> dict[str, Any]:
                     shutil.copyfileobj(source, out, length=1 << 24)
                 offsets.append(np.load(part / f"{name}_index.npy")[1:] + offsets[-1][-1])
         np.save(staging / f"{name}_index.npy", np.concatenate(offsets))
-    for name in ("states", "perturbed", "occupancy", "light_hazard"):
+    for name in ("states", "perturbed", "occupancy", "light_hazard", "light_green"):
         np.save(staging / f"{name}.npy", np.concatenate([np.load(part / f"{name}.npy") for part in parts]))
     np.save(staging / "episodes.npy", starts.astype(np.int64))
     episodes = [{**info["episode"], "first_frame": int(start)} for info, start in zip(infos, starts)]
@@ -242,7 +244,8 @@ class EpisodeDataset(torch.utils.data.Dataset):
     ``history`` (history_len, 5) from features.history_features, ``target_point`` (2,) and
     ``waypoints`` (num_waypoints, 2) in the ego frame (x forward, y left, metres), ``speed_mps`` () and
     ``occupancy`` (1, H / 4, W / 4) in {0, 1}, the other actors on the BEV's extent,
-    ``light_hazard`` () in {0, 1}, a light to stop for ahead, and ``path`` (num_path_points, 2), points
+    ``light_hazard`` () in {0, 1}, a light to stop for ahead, ``light_green`` () in {0, 1}, a green light's
+    stop line just ahead, and ``path`` (num_path_points, 2), points
     ``path_spacing_m`` apart along the ego's future track (features.future_path; NaN where unknown).
     ``control_smoothing_rows`` > 1 averages the history's controls (features.smooth_controls).
     ``history_controls``: "recorded" keeps the controls the recording applied; "controller" replaces them
@@ -331,6 +334,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
                 "unzstd": zstandard.ZstdDecompressor(),
                 "occupancy": np.load(self.cache / "occupancy.npy", mmap_mode="r"),
                 "light_hazard": np.load(self.cache / "light_hazard.npy"),
+                "light_green": np.load(self.cache / "light_green.npy"),
             }
         return self._files
 
@@ -355,6 +359,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
             "speed_mps": torch.tensor(states[row, COLUMNS["speed_mps"]], dtype=torch.float32),
             "occupancy": torch.from_numpy(files["occupancy"][frame][None].astype(np.float32)),
             "light_hazard": torch.tensor(float(files["light_hazard"][frame])),
+            "light_green": torch.tensor(float(files["light_green"][frame])),
             "path": torch.from_numpy(self._path_label(states, frame, row)),
         }
 

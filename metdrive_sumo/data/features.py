@@ -21,7 +21,7 @@ import cv2
 import numpy as np
 
 from metdrive_sumo.control.pid import ControllerConfig, ControllerState, waypoints_to_control
-from metdrive_sumo.types import RED_LETTERS, YELLOW_LETTERS, Route
+from metdrive_sumo.types import GREEN_LETTERS, RED_LETTERS, YELLOW_LETTERS, Route
 from metdrive_sumo.world.route import POINT_SPACING_M
 
 HISTORY_FEATURES = ("theta_rad", "steer", "throttle", "dx", "dy")  # the temporal branch's input channels
@@ -224,3 +224,11 @@ def light_hazards(states: np.ndarray, light_states: tuple[str, ...], light_dista
     stoppable = speed_mps**2 / (2 * np.maximum(distance_m, 0.1)) <= LIGHT_HAZARD_YELLOW_DECEL_MPS2
     yellow = np.isin(letter, list(YELLOW_LETTERS)) & stoppable
     return (red | yellow) & (distance_m >= 0.0) & (distance_m <= LIGHT_HAZARD_RANGE_M)
+
+
+def light_greens_near(light_states: tuple[str, ...], light_distances_m: np.ndarray) -> np.ndarray:
+    """(N,) bool: the governing light is green and its stop line lies 0 to ``LIGHT_HAZARD_RANGE_M`` ahead
+    (the frames where the light head must say "go" although a light is close)."""
+    distance_m = np.nan_to_num(np.asarray(light_distances_m, dtype=np.float64), nan=-1.0)
+    green = np.isin(np.array([s[:1] for s in light_states]), list(GREEN_LETTERS))
+    return green & (distance_m >= 0.0) & (distance_m <= LIGHT_HAZARD_RANGE_M)

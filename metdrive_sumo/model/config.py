@@ -32,6 +32,8 @@ TEMPORAL_INPUT_BY_VARIANT = {
     "transfuser": "none",
 }
 VARIANTS = tuple(TEMPORAL_INPUT_BY_VARIANT)
+LOSS_ONLY_FIELDS = ("tg_alpha", "tg_beta", "tg_weight", "tg_detach_full", "occupancy_pos_weight", "path_weight",
+                    "light_standing_green_weight")  # weigh the loss; the network is the same
 
 
 @dataclass(frozen=True)
@@ -86,6 +88,7 @@ class ModelConfig:
     occupancy_weight: float = 0.0  # weight of the auxiliary BEV occupancy loss; 0: no occupancy head
     occupancy_pos_weight: float = 5.0  # BCE weight of occupied cells (a few percent of the grid)
     light_weight: float = 0.0  # weight of the auxiliary light-hazard BCE; 0: no light head
+    light_standing_green_weight: float = 1.0  # the light BCE's weight on frames standing at a green light's line
     path_weight: float = 1.0  # weight of the path head's L1 loss
 
     def __post_init__(self) -> None:
@@ -107,8 +110,10 @@ class ModelConfig:
         if bad_heads or self.d_model % self.temporal_heads or self.d_model % 2:
             raise ConfigError("fusion_heads must divide the fused stage widths, temporal_heads must divide "
                              "d_model, and d_model must be even")
-        if self.occupancy_weight < 0 or self.light_weight < 0 or self.occupancy_pos_weight <= 0:
-            raise ConfigError("need occupancy_weight >= 0, light_weight >= 0 and occupancy_pos_weight > 0")
+        if (self.occupancy_weight < 0 or self.light_weight < 0 or self.occupancy_pos_weight <= 0
+                or self.light_standing_green_weight <= 0):
+            raise ConfigError("need occupancy_weight >= 0, light_weight >= 0, occupancy_pos_weight > 0 and "
+                              "light_standing_green_weight > 0")
         if self.num_path_points not in (0, *range(2, 65)) or not self.path_spacing_m > 0 or self.path_weight < 0:
             raise ConfigError("need num_path_points 0 (no path head) or 2 to 64, path_spacing_m > 0 and path_weight >= 0")
         if self.occupancy_weight > 0 and stages < 2:
@@ -143,6 +148,10 @@ class ModelConfig:
         if unknown:
             raise ConfigError(f"unknown model config key(s): {', '.join(unknown)}")
         return cls(**values)
+
+    def same_network(self, other: ModelConfig) -> bool:
+        """Whether ``other`` builds the same network, whatever its loss-only weights."""
+        return other.replace(**{name: getattr(self, name) for name in LOSS_ONLY_FIELDS}) == self
 
     def replace(self, **overrides: Any) -> ModelConfig:
         """A copy with some fields changed; an unknown field name is an error."""

@@ -31,7 +31,8 @@ the stop-gradient the TG term would also drag the full prediction toward the wea
 
 Total loss = L1(ŷ, ground truth) + λ · L_TG (λ = ``ModelConfig.tg_weight``), plus, with an
 occupancy head, ``occupancy_weight`` · the auxiliary BEV occupancy BCE (:func:`occupancy_loss`) and,
-with a light head, ``light_weight`` · the light-hazard BCE (:func:`light_loss`) and, with a path head,
+with a light head, ``light_weight`` · the light-hazard BCE (:func:`light_loss`; frames standing at a green
+light's line weigh ``light_standing_green_weight``) and, with a path head,
 ``path_weight`` · the L1 of its points (:func:`path_l1_loss`).
 """
 
@@ -71,6 +72,10 @@ def occupancy_loss(logits: torch.Tensor, target: torch.Tensor, pos_weight: float
     return F.binary_cross_entropy_with_logits(logits, target, pos_weight=logits.new_tensor(pos_weight))
 
 
-def light_loss(logits: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
-    """Binary cross-entropy of (B,) light-hazard logits against {0, 1} labels."""
-    return F.binary_cross_entropy_with_logits(logits, target)
+def light_loss(logits: torch.Tensor, target: torch.Tensor, weight: torch.Tensor | None = None) -> torch.Tensor:
+    """Binary cross-entropy of (B,) light-hazard logits against {0, 1} labels, each sample weighted by
+    ``weight`` (B,) if given (a weighted mean)."""
+    if weight is None:
+        return F.binary_cross_entropy_with_logits(logits, target)
+    per_sample = F.binary_cross_entropy_with_logits(logits, target, reduction="none")
+    return (per_sample * weight).sum() / weight.sum()

@@ -31,6 +31,7 @@ from .losses import light_loss, occupancy_loss, path_l1_loss, temporal_guidance_
 from .perception import PerceptionBranch
 from .temporal import HISTORY_FEATURES, WINDOWS, TemporalBranch, window_keep_mask
 
+STANDING_MPS = 0.1  # the leaderboard's blocked speed: below it the ego stands
 OUTPUT_KEYS = {"full": "waypoints", "recent": "waypoints_recent", "past": "waypoints_past"}
 
 
@@ -110,8 +111,17 @@ class METDrive(nn.Module):
             losses["occupancy"] = occupancy_loss(output["occupancy_logits"], batch["occupancy"],
                                                  self.config.occupancy_pos_weight)
         if "light_logits" in output:
-            losses["light"] = light_loss(output["light_logits"], batch["light_hazard"])
+            losses["light"] = light_loss(output["light_logits"], batch["light_hazard"], self._light_weights(batch))
         return losses
+
+    def _light_weights(self, batch: Mapping[str, torch.Tensor]) -> torch.Tensor | None:
+        """(B,) light BCE weights: ``light_standing_green_weight`` where the ego stands (the leaderboard's
+        0.1 m/s) at a green light's stop line just ahead, else 1; None when all are 1."""
+        weight = self.config.light_standing_green_weight
+        if weight == 1.0:
+            return None
+        standing_at_green = (batch["light_green"] > 0.5) & (batch["speed_mps"] < STANDING_MPS)
+        return 1.0 + (weight - 1.0) * standing_at_green.float()
 
     def input_shapes(self) -> dict[str, tuple[int | None, ...]]:
         """The inputs this network reads and their shapes (None: the batch)."""

@@ -14,8 +14,7 @@ from dataclasses import dataclass
 
 import libsumo
 
-from metdrive_sumo.studies.verdicts import GREEN_LETTERS
-from metdrive_sumo.types import RED_LETTERS, YELLOW_LETTERS, Control, Snapshot
+from metdrive_sumo.types import GREEN_LETTERS, RED_LETTERS, YELLOW_LETTERS, Control, Snapshot
 from metdrive_sumo.world.sumo import EGO_ID
 
 HOLD_S = 1.0e5  # a held phase outlasts every episode

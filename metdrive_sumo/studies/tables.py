@@ -19,8 +19,8 @@ from metdrive_sumo.evaluation.results import write_text_atomic
 from metdrive_sumo.evaluation.scoring import RouteRecord
 from metdrive_sumo.studies.encounters import Encounter, job_encounters_path, read_encounters
 from metdrive_sumo.studies.traffic_lights import StudyJob, check_expectation, from_payload
-from metdrive_sumo.studies.verdicts import GREEN_LETTERS, KINDS
-from metdrive_sumo.types import RED_LETTERS, YELLOW_LETTERS
+from metdrive_sumo.studies.verdicts import KINDS
+from metdrive_sumo.types import GREEN_LETTERS, RED_LETTERS, YELLOW_LETTERS
 
 WILSON_Z = 1.959963984540054  # the 97.5 % normal quantile: a 95 % interval
 FAILURE_KINDS = KINDS[:-1]  # every kind but "correct"

@@ -3,7 +3,8 @@
 A sample is a dict of arrays or tensors (as ``metdrive_sumo.data.dataset`` yields them):
 ``image`` (3, H, W) float32 in [0, 1], ``bev`` (C, H, W) float32, ``history`` (n, 5),
 ``target_point`` (2,) ego frame metres, ``waypoints`` (K, 2) ego frame metres (the labels),
-``speed_mps`` a scalar, ``occupancy`` (1, h, w) and ``light_hazard`` a scalar (the auxiliary labels),
+``speed_mps`` a scalar, ``occupancy`` (1, h, w), ``light_hazard`` and ``light_green`` scalars (the auxiliary
+labels and the light loss's weighting),
 and, for a model with a path head, ``path`` (P, 2) ego frame metres, NaN where unknown. Other keys are
 ignored.
 """
@@ -25,7 +26,8 @@ from metdrive_sumo.sensors import BevConfig, CameraConfig, LidarConfig, RigConfi
 from metdrive_sumo.training.recipe import TrainRecipe
 from metdrive_sumo.training.spec import InputSpec, sensor_preset_of
 
-SAMPLE_KEYS = ("image", "bev", "history", "target_point", "speed_mps", "waypoints", "occupancy", "light_hazard")
+SAMPLE_KEYS = ("image", "bev", "history", "target_point", "speed_mps", "waypoints", "occupancy", "light_hazard",
+               "light_green")
 OPTIONAL_SAMPLE_KEYS = ("path",)
 
 

@@ -21,7 +21,7 @@ from metdrive_sumo.model.presets import model_config
 from metdrive_sumo.training.viewpoint import ViewpointShift
 from metdrive_sumo.world.route import TARGET_RULES
 
-_RECIPE_MODEL_FIELDS = ("num_path_points", "occupancy_weight", "light_weight", "variant")
+_RECIPE_MODEL_FIELDS = ("num_path_points", "occupancy_weight", "light_weight", "light_standing_green_weight", "variant")
 
 
 @dataclass(frozen=True)
@@ -34,6 +34,7 @@ class TrainRecipe:
     path_points: int = 10  # points 1 m apart of a path head to steer by; 0: no head, steer by the waypoints
     occupancy_weight: float = 0.0  # loss weight of an auxiliary BEV occupancy head; 0: no head
     light_weight: float = 1.0  # loss weight of an auxiliary light-hazard head; 0: no head
+    light_green_weight: float = 1.0  # its loss's weight on frames standing at a green light's stop line
     model_overrides: dict[str, Any] = field(default_factory=dict)  # other ModelConfig fields
     # the optimisation
     epochs: int = 4
@@ -90,6 +91,7 @@ class TrainRecipe:
         """The config of the model this recipe trains."""
         return model_config(self.preset, self.variant, num_path_points=self.path_points,
                             occupancy_weight=self.occupancy_weight, light_weight=self.light_weight,
+                            light_standing_green_weight=self.light_green_weight,
                             **self.model_overrides)
 
     def sample_options(self) -> dict[str, Any]:

@@ -150,8 +150,8 @@ def _fresh_run(config: ModelConfig, recipe: TrainRecipe, steps_per_epoch: int) -
     model = METDrive(config)
     if recipe.init_from:
         start, start_config, _ = load_checkpoint(recipe.init_from)
-        if start_config != config:
-            raise CheckpointError(f"cannot start from {recipe.init_from}: its model config differs from these settings")
+        if not config.same_network(start_config):
+            raise CheckpointError(f"cannot start from {recipe.init_from}: its network differs from these settings")
         model.load_state_dict(start.state_dict())
     optimizer = torch.optim.AdamW(model.parameters(), lr=recipe.lr, weight_decay=recipe.weight_decay)
     total_steps = recipe.epochs * steps_per_epoch
