@@ -181,7 +181,10 @@ def test_light_head_shows_the_state_of_its_link(town02, approach):
             assert dominant(lamp, channel)
         for other in {0, 1, 2} - {lit_lamp}:
             assert image[int(pixels[other, 1]), int(pixels[other, 0])].max() < 100
-    assert lamps_lit("rGy", 1) == (False, False, True) and lamps_lit("", 0) == (False, False, False)
+    assert lamps_lit("rGy", 1, 0.0) == (False, False, True) and lamps_lit("", 0, 0.0) == (False, False, False)
+    # SUMO's "o" is off and blinking: a yellow that flashes; "O" is off and dark
+    assert [lamps_lit("oO", 0, t_s)[1] for t_s in (0.0, 0.4, 0.5, 0.9, 1.2)] == [True, True, False, False, True]
+    assert not any(lamps_lit("oO", 1, t_s)[1] for t_s in (0.0, 0.5))
 
 
 def test_nothing_behind_the_camera_is_drawn(town02, approach):

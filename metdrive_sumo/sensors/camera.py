@@ -156,7 +156,7 @@ class Camera:
         ground_counts, ground_groups = near.counts[seen_ground], near.groups[seen_ground]
         seen_boxes = np.flatnonzero(seen[len(near.counts) :])
         boxes = boxes.take(seen_boxes, axis=0)  # take, compress: faster than fancy indexing
-        quads, quad_rgb = self._box_quads(boxes, seen_boxes - len(actors), snapshot.tls_states, pose)
+        quads, quad_rgb = self._box_quads(boxes, seen_boxes - len(actors), snapshot.tls_states, snapshot.time_s, pose)
         counts = np.concatenate([ground_counts, np.full(len(quad_rgb), 4)])
         fixed, counts = self._clip_and_fix(np.concatenate([ground, quads]), counts)
         return self._draw(fixed, counts, ground_groups, quad_rgb)
@@ -228,7 +228,7 @@ class Camera:
         keep = (np.hypot(forward, right) - radius_m < self.config.range_m) & (forward + radius_m > self.config.z_near_m)
         return keep & ((forward * sin_half - np.abs(right) * cos_half) > -radius_m)
 
-    def _box_quads(self, boxes: np.ndarray, static_index: np.ndarray, tls_states: dict[str, str],
+    def _box_quads(self, boxes: np.ndarray, static_index: np.ndarray, tls_states: dict[str, str], time_s: float,
                    pose: _Pose) -> tuple[np.ndarray, np.ndarray]:
         """Camera-space corners (4 per quad) and colours of the seen faces of `boxes` (rows of _actor_boxes;
         static_index: each box's index among the poles and heads, negative for actors) and of the lamps,
@@ -258,8 +258,8 @@ class Camera:
         if len(lit_heads):
             heads = head[lit_heads]
             lamps = self._to_camera(self._lamps_world[heads].reshape(-1, 3), pose).reshape(-1, 4, 3)
-            lit = np.array([lamps_lit(tls_states.get(self._heads.tls_ids[h], ""), int(self._heads.link_index[h]))
-                            for h in heads.tolist()])
+            lit = np.array([lamps_lit(tls_states.get(self._heads.tls_ids[h], ""), int(self._heads.link_index[h]),
+                                      time_s) for h in heads.tolist()])
             quads = np.concatenate([quads, lamps])
             quad_rgb = np.concatenate([quad_rgb, np.where(lit[:, :, None], LAMP_LIT_RGB, LAMP_DARK_RGB).reshape(-1, 3)])
             quad_box = np.concatenate([quad_box, np.repeat(lit_heads, 3)])
@@ -275,10 +275,14 @@ def _actor_boxes(actors: Actors) -> np.ndarray:
                             actors.width_m, actors.height_m, actors.color_rgb.reshape(-1, 3)])
 
 
-def lamps_lit(state: str, link_index: int) -> tuple[bool, bool, bool]:
-    """Which of the (red, yellow, green) lamps a head shows for a SUMO state string."""
+BLINK_PERIOD_S = 1.0  # SUMO's "o" (off, blinking): the yellow lamp lit for the first half of each period
+
+
+def lamps_lit(state: str, link_index: int, time_s: float) -> tuple[bool, bool, bool]:
+    """Which of the (red, yellow, green) lamps a head shows for a SUMO state string at ``time_s``."""
     letter = state[link_index] if 0 <= link_index < len(state) else "O"
-    return letter in "rRu", letter in "yYuo", letter in "gGs"
+    blink_on = letter == "o" and time_s % BLINK_PERIOD_S < BLINK_PERIOD_S / 2
+    return letter in "rRu", letter in "yYu" or blink_on, letter in "gGs"
 
 
 def lamp_quads_m(geometry: TownGeometry) -> np.ndarray:
