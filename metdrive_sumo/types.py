@@ -78,6 +78,7 @@ class Actors:
 
 RED_LETTERS, YELLOW_LETTERS = "rRu", "yY"  # SUMO signal letters meaning stop, and about to turn red
 GREEN_LETTERS = "gG"  # SUMO signal letters meaning go (g: yield to the priority stream)
+STANDING_MPS = 0.1  # the leaderboard's blocked speed: below it the ego stands
 
 
 @dataclass(frozen=True)

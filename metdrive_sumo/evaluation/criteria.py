@@ -24,7 +24,7 @@ import numpy as np
 
 from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.evaluation.scoring import INFRACTION_KEYS, RouteRecord, route_scores
-from metdrive_sumo.types import ActorKind, Route, Snapshot
+from metdrive_sumo.types import STANDING_MPS, ActorKind, Route, Snapshot
 
 __all__ = ["CriteriaConfig", "CriteriaError", "Infraction", "RouteCriteria", "RouteEnd", "RouteRecord",
            "boxes_overlap"]
@@ -42,7 +42,7 @@ class CriteriaConfig:
     deviation_safe_m: float = 15.0  # beyond this the route driven counts as out of route ...
     deviation_max_route_pct: float = 30.0  # ... and more than this share of the route ends it too
     deviation_window_points: int = 5  # dense points either side of route_index searched
-    blocked_speed_mps: float = 0.1
+    blocked_speed_mps: float = STANDING_MPS
     blocked_time_s: float = 180.0  # below blocked_speed_mps for longer than this: blocked, route ends
     timeout_s_per_m: float = 0.8  # timeout = int(timeout_s_per_m * length + timeout_delay_s)
     timeout_delay_s: float = 5.0

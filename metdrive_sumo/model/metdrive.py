@@ -25,13 +25,14 @@ from collections.abc import Mapping
 import torch
 from torch import nn
 
+from metdrive_sumo.types import STANDING_MPS
+
 from .config import ModelConfig
 from .decoder import WaypointDecoder
 from .losses import light_loss, occupancy_loss, path_l1_loss, temporal_guidance_loss, waypoint_l1_loss
 from .perception import PerceptionBranch
 from .temporal import HISTORY_FEATURES, WINDOWS, TemporalBranch, window_keep_mask
 
-STANDING_MPS = 0.1  # the leaderboard's blocked speed: below it the ego stands
 OUTPUT_KEYS = {"full": "waypoints", "recent": "waypoints_recent", "past": "waypoints_past"}
 
 

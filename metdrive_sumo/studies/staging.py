@@ -14,11 +14,10 @@ from dataclasses import dataclass
 
 import libsumo
 
-from metdrive_sumo.types import GREEN_LETTERS, RED_LETTERS, YELLOW_LETTERS, Control, Snapshot
+from metdrive_sumo.types import GREEN_LETTERS, RED_LETTERS, STANDING_MPS, YELLOW_LETTERS, Control, Snapshot
 from metdrive_sumo.world.sumo import EGO_ID
 
 HOLD_S = 1.0e5  # a held phase outlasts every episode
-STANDING_MPS = 0.1
 # Red runners: SUMO takes jmDriveAfterRedTime only from a vType definition, which the world's command
 # line does not load; speed mode 7 (safe speed and acceleration limits kept, right of way and red-light
 # braking dropped) runs every red instead.

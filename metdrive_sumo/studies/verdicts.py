@@ -27,9 +27,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from metdrive_sumo.types import GREEN_LETTERS, RED_LETTERS, YELLOW_LETTERS
+from metdrive_sumo.types import GREEN_LETTERS, RED_LETTERS, STANDING_MPS, YELLOW_LETTERS
 
-STALL_SPEED_MPS = 0.1  # the leaderboard's blocked speed
+STALL_SPEED_MPS = STANDING_MPS  # the leaderboard's blocked speed
 STALL_S = 3.0
 CLEAR_GAP_M = 10.0
 LATE_START_S = 2.0
