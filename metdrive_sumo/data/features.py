@@ -217,18 +217,25 @@ LIGHT_HAZARD_YELLOW_DECEL_MPS2 = 3.5  # a yellow is one only if stopping needs n
 def light_hazards(states: np.ndarray, light_states: tuple[str, ...], light_distances_m: np.ndarray) -> np.ndarray:
     """(N,) bool label of the auxiliary light head: the governing light is red, or yellow and stoppable
     at ``LIGHT_HAZARD_YELLOW_DECEL_MPS2``, and its stop line lies 0 to ``LIGHT_HAZARD_RANGE_M`` ahead."""
-    distance_m = np.nan_to_num(np.asarray(light_distances_m, dtype=np.float64), nan=-1.0)
-    letter = np.array([s[:1] for s in light_states])
+    letter, distance_m, near = _governing_lights(light_states, light_distances_m)
     red = np.isin(letter, list(RED_LETTERS))
     speed_mps = states[:, COLUMNS["speed_mps"]]
     stoppable = speed_mps**2 / (2 * np.maximum(distance_m, 0.1)) <= LIGHT_HAZARD_YELLOW_DECEL_MPS2
     yellow = np.isin(letter, list(YELLOW_LETTERS)) & stoppable
-    return (red | yellow) & (distance_m >= 0.0) & (distance_m <= LIGHT_HAZARD_RANGE_M)
+    return (red | yellow) & near
 
 
 def light_greens_near(light_states: tuple[str, ...], light_distances_m: np.ndarray) -> np.ndarray:
     """(N,) bool: the governing light is green and its stop line lies 0 to ``LIGHT_HAZARD_RANGE_M`` ahead
     (the frames where the light head must say "go" although a light is close)."""
+    letter, _, near = _governing_lights(light_states, light_distances_m)
+    return np.isin(letter, list(GREEN_LETTERS)) & near
+
+
+def _governing_lights(light_states: tuple[str, ...],
+                      light_distances_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per frame the governing light's letter, its stop line's distance (-1 where none) and whether that
+    line lies 0 to ``LIGHT_HAZARD_RANGE_M`` ahead."""
     distance_m = np.nan_to_num(np.asarray(light_distances_m, dtype=np.float64), nan=-1.0)
-    green = np.isin(np.array([s[:1] for s in light_states]), list(GREEN_LETTERS))
-    return green & (distance_m >= 0.0) & (distance_m <= LIGHT_HAZARD_RANGE_M)
+    letter = np.array([s[:1] for s in light_states])
+    return letter, distance_m, (distance_m >= 0.0) & (distance_m <= LIGHT_HAZARD_RANGE_M)
