@@ -6,12 +6,15 @@ import subprocess
 import sys
 from pathlib import Path
 
+import libsumo
 import numpy as np
 import pytest
 
 from metdrive_sumo.agents.expert import STEERABLE_RADIUS_M, ExpertAgent, curvature_per_m, steerable_path
+from metdrive_sumo.evaluation.criteria import boxes_overlap
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 from metdrive_sumo.sensors.geometry import POLE_CLEARANCE_M, POLE_SIZE_M, TownGeometry, _clearance_m, _driving_segments
+from metdrive_sumo.types import Snapshot
 from metdrive_sumo.world.sumo import read_net
 
 BIN = Path(sys.executable).parent
@@ -66,3 +69,51 @@ def test_a_corner_tighter_than_the_ego_can_steer_is_taken_on_its_inside() -> Non
     assert np.array_equal(steerable_path(path), path)
     corner = prepare(job).route.points_xy_m
     assert 1 / curvature_per_m(steerable_path(corner)).max() >= STEERABLE_RADIUS_M > 1 / curvature_per_m(corner).max()
+
+
+@pytest.fixture(scope="module")
+def spider(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """netgenerate's spider with two rings of lights, as the suite's gen-spider: a ring road turns
+    120 degrees into an arm at a 3 m radius, inside a 3.2 m lane with a sidewalk."""
+    path = tmp_path_factory.mktemp("nets") / "spider.net.xml"
+    subprocess.run([BIN / "netgenerate", "--spider", "--spider.arm-number", "6", "--spider.circle-number", "2",
+                    "--spider.space-radius", "110", "--default.lanenumber", "1",
+                    "--default-junction-type", "traffic_light", "--tls.guess", "true", "--sidewalks.guess", "true",
+                    "--no-turnarounds", "true", "--junctions.corner-detail", "5", "-o", str(path)],
+                   check=True, capture_output=True)
+    return path
+
+
+class _WaitingAtTheOppositeStopLine:
+    """A car standing at the end of ``edge``'s driving lane all episode; records the ego's closest
+    pass of that car's box grown by ``clearance_m`` on every side."""
+
+    def __init__(self, edge: str, clearance_m: float) -> None:
+        self.edge, self.clearance_m, self.touched = edge, clearance_m, False
+
+    def on_start(self, job: RouteJob, world: object) -> None:
+        length_m = libsumo.lane.getLength(f"{self.edge}_1")
+        libsumo.route.add("waiting", [self.edge])
+        libsumo.vehicle.add("waiting", "waiting", departLane="1", departPos=str(length_m - 0.1), departSpeed="0")
+        libsumo.vehicle.setStop("waiting", self.edge, pos=length_m - 0.1, laneIndex=1, duration=3600)
+
+    def on_step(self, snapshot: Snapshot, control: object, infractions: object) -> None:
+        if "waiting" in snapshot.actors.ids:
+            k, ego, actors = snapshot.actors.ids.index("waiting"), snapshot.ego, snapshot.actors
+            grown = (*actors.xy_m[k], actors.heading_rad[k], actors.length_m[k] + 2 * self.clearance_m,
+                     actors.width_m[k] + 2 * self.clearance_m)
+            ego_box = np.array([ego.x_m, ego.y_m, ego.heading_rad, ego.length_m, ego.width_m])
+            self.touched |= bool(boxes_overlap(ego_box, np.array(grown))[0])
+
+    def on_end(self, record: object) -> None: ...
+
+
+def test_the_exit_of_a_rounded_corner_passes_a_car_waiting_at_the_opposite_stop_line(spider: Path) -> None:
+    """On gen-spider the expert hit cars standing at the opposite stop line as it left 120-degree right
+    turns (routes 01 and 21): still turning at its tightest, its outer front corner swept past its
+    lane's edge. It now holds the exit of a rounded corner on the lane's inside (0.06 m to spare
+    here before, 0.40 m now)."""
+    waiting = _WaitingAtTheOppositeStopLine("B1C1", clearance_m=0.3)
+    record = run_route(RouteJob(net=str(spider), edges=("C2C1", "C1B1"), traffic="empty"), ExpertAgent(), [waiting])
+    assert record.status == "Completed" and not record.infractions["collisions_vehicle"]
+    assert not waiting.touched

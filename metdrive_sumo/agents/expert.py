@@ -21,6 +21,9 @@ from metdrive_sumo.world.ego import EgoParams
 JUNCTION_ZONE_M = 25  # forecasts look further ahead this close to a junction
 TURN_CURVATURE_PER_M = 1 / 30  # route points curving tighter than a 30 m radius, and 8 m around them, are a turn
 STEERABLE_RADIUS_M = 4.5  # the ego turns no tighter than 4.0 m (EgoParams: 2.8 m wheelbase, 35 degrees)
+EXIT_FADE_M = 10  # after a rounded corner the path returns to the lane's centre over this many metres
+ROUNDED_SHIFT_M = 0.02  # a route point moved further than this by the rounding is part of a rounded corner
+EXIT_MARGIN_M = 0.1  # between the ego's inner side and its lane's edge on a rounded corner's exit
 
 
 def curvature_per_m(points_xy_m: np.ndarray) -> np.ndarray:
@@ -34,13 +37,19 @@ def curvature_per_m(points_xy_m: np.ndarray) -> np.ndarray:
     return np.convolve(curvature, np.ones(5) / 5, mode="same")
 
 
-def steerable_path(points_xy_m: np.ndarray, min_radius_m: float = STEERABLE_RADIUS_M,
-                   max_rounds: int = 300) -> np.ndarray:
+def steerable_path(points_xy_m: np.ndarray, exit_room_m: np.ndarray | float = 0.0,
+                   min_radius_m: float = STEERABLE_RADIUS_M, max_rounds: int = 300) -> np.ndarray:
     """The route's points with every corner tighter than the ego can steer rounded off on its inside
     (imported nets' junctions turn at 2-3 m radii; SUMO's cars follow them, a bicycle model cannot and
     swung wide into the opposite lanes). Each round moves the points of the tight stretches, and two
-    on either side, halfway to their neighbours' mean; a route without such a corner comes back as is."""
-    path = np.array(points_xy_m, dtype=np.float64)
+    on either side, halfway to their neighbours' mean; a route without such a corner comes back as is.
+
+    A rounded corner's exit also stays on its inside, ``exit_room_m`` (per point: the room the lane
+    leaves beside the ego) from the apex to the corner's end, fading out over ``EXIT_FADE_M``: a car
+    still turning at its tightest sweeps its outer front corner past its own lane's edge, where cars
+    wait at the opposite stop line."""
+    route = np.array(points_xy_m, dtype=np.float64)
+    path = route.copy()
     for _ in range(max_rounds):
         tight = curvature_per_m(path) > 1.0 / min_radius_m
         if not tight.any():
@@ -49,7 +58,24 @@ def steerable_path(points_xy_m: np.ndarray, min_radius_m: float = STEERABLE_RADI
         move[[0, -1]] = False
         moved = np.flatnonzero(move)
         path[moved] = 0.5 * path[moved] + 0.25 * (path[moved - 1] + path[moved + 1])
-    return path
+    return _hold_exits_inside(route, path, np.broadcast_to(np.asarray(exit_room_m, dtype=np.float64), len(route)))
+
+
+def _hold_exits_inside(route_xy_m: np.ndarray, path_xy_m: np.ndarray, room_m: np.ndarray) -> np.ndarray:
+    """``path_xy_m`` with each stretch where it leaves the route kept at least ``room_m`` inside the
+    route from that stretch's apex (its largest shift) to its end, and less so over ``EXIT_FADE_M`` after."""
+    shift_m = np.hypot(*(path_xy_m - route_xy_m).T)
+    rounded = np.flatnonzero(np.diff(np.concatenate([[0], shift_m > ROUNDED_SHIFT_M, [0]]).astype(np.int8)))
+    heading = np.unwrap(np.arctan2(np.gradient(route_xy_m[:, 1]), np.gradient(route_xy_m[:, 0])))
+    left = np.stack([-np.sin(heading), np.cos(heading)], axis=1)
+    held = path_xy_m.copy()
+    for start, end in rounded.reshape(-1, 2):
+        inside = np.sign(heading[end - 1] - heading[start])  # +1: a left turn, whose inside is on the left
+        apex = start + int(np.argmax(shift_m[start:end]))
+        index = np.arange(apex, min(len(route_xy_m), end + EXIT_FADE_M + 1))
+        wanted_m = room_m[index] * np.clip(1.0 - (index - end) / EXIT_FADE_M, 0.0, 1.0)
+        held[index] += (inside * np.maximum(0.0, wanted_m - shift_m[index]))[:, None] * left[index]
+    return held
 
 
 @dataclass(frozen=True)
@@ -88,7 +114,9 @@ class ExpertAgent:
 
     def reset(self, net: sumolib.net.Net, route: Route) -> None:
         self.route = route
-        self._path_xy_m = steerable_path(route.points_xy_m)
+        widths_m = np.array([net.getLane(lane).getWidth() for lane in route.lane_ids])
+        exit_room_m = np.maximum(0.0, (widths_m - self.ego_params.width_m) / 2 - EXIT_MARGIN_M)
+        self._path_xy_m = steerable_path(route.points_xy_m, exit_room_m)
         limits = np.array([net.getLane(lane).getSpeed() for lane in route.lane_ids])
         self._speed_cap_mps = np.minimum(limits, self.config.cruise_speed_mps)
         heading = np.unwrap(route.heading_rad)
