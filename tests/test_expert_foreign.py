@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -14,10 +15,11 @@ from metdrive_sumo.agents.expert import STEERABLE_RADIUS_M, ExpertAgent, curvatu
 from metdrive_sumo.evaluation.criteria import boxes_overlap
 from metdrive_sumo.evaluation.runner import RouteJob, prepare, run_route
 from metdrive_sumo.sensors.geometry import POLE_CLEARANCE_M, POLE_SIZE_M, TownGeometry, _clearance_m, _driving_segments
-from metdrive_sumo.types import Snapshot
+from metdrive_sumo.types import ActorKind, Actors, EgoState, Snapshot
 from metdrive_sumo.world.sumo import read_net
 
 BIN = Path(sys.executable).parent
+FOREIGN = Path(__file__).parents[1] / "networks" / "foreign"
 
 
 @pytest.fixture(scope="module")
@@ -46,7 +48,7 @@ def test_a_pole_with_no_clear_place_behind_it_steps_away_from_the_road() -> None
     """On Bologna's Pasubio scenario junction 9's lanes wrap around the corner of edge 56[1][1]: every
     place up to 9 m back along the approach lies inside a turning lane, and the expert turning right
     through :9_7_0 hit the pole that stayed there (DS 64.6 on this route)."""
-    net_path = Path(__file__).parents[1] / "networks" / "foreign" / "bologna-pasubio.net.xml"
+    net_path = FOREIGN / "bologna-pasubio.net.xml"
     net = read_net(net_path)
     segments = _driving_segments(net)
     poles = TownGeometry.from_sumolib(net).heads.pole_xy_m
@@ -61,7 +63,7 @@ def test_a_corner_tighter_than_the_ego_can_steer_is_taken_on_its_inside() -> Non
     turns no tighter than 4 m, swung wide onto the neighbouring edge 57[0] (5 m outside its route
     lanes, and in dense traffic into a car). The expert now steers along the route rounded off to
     a radius it can drive (`steerable_path`), which leaves a route without such corners as it is."""
-    net_path = Path(__file__).parents[1] / "networks" / "foreign" / "bologna-acosta.net.xml"
+    net_path = FOREIGN / "bologna-acosta.net.xml"
     job = RouteJob(net=str(net_path), edges=("58[0]", "58[1]"), traffic="empty")
     record = run_route(job, ExpertAgent())
     assert record.status == "Completed" and not record.infractions["outside_route_lanes"], record.infractions
@@ -117,3 +119,27 @@ def test_the_exit_of_a_rounded_corner_passes_a_car_waiting_at_the_opposite_stop_
     record = run_route(RouteJob(net=str(spider), edges=("C2C1", "C1B1"), traffic="empty"), ExpertAgent(), [waiting])
     assert record.status == "Completed" and not record.infractions["collisions_vehicle"]
     assert not waiting.touched
+
+
+def test_a_nose_just_past_the_entry_of_a_junction_still_yields_to_a_car_with_the_right_of_way() -> None:
+    """On Bologna's Andrea Costa junction 7 (route 33 -> 10, a right turn into the main road) the expert
+    braked to 2 m/s at the entry for a car coming along 212 at 15 m/s, then drove on as soon as its
+    front was inside: crossing cars counted for nothing once it was "in the junction", and it was hit
+    (bologna-acosta-23). It now commits only once its centre is inside."""
+    context = prepare(RouteJob(net=str(FOREIGN / "bologna-acosta.net.xml"), edges=("33", "10"), traffic="empty"))
+    route, expert = context.route, ExpertAgent()
+    expert.reset(context.net, route)
+    centre = next(i for i, lane in enumerate(route.lane_ids) if lane.startswith(":")) - 2  # the front is inside
+    ego = EgoState(x_m=float(route.points_xy_m[centre, 0]), y_m=float(route.points_xy_m[centre, 1]),
+                   heading_rad=float(route.heading_rad[centre]), speed_mps=2.2)
+    shape = np.array(context.net.getLane("212_0").getShape()[-2:])
+    direction = (shape[1] - shape[0]) / np.linalg.norm(shape[1] - shape[0])
+    car = Actors(("car",), np.array([ActorKind.VEHICLE], np.int8), (shape[1] - 15.0 * direction)[None, :],
+                 np.array([math.atan2(direction[1], direction[0])]), np.array([4.5]), np.array([1.8]), np.array([1.5]),
+                 np.array([14.0]), np.zeros((1, 3), np.uint8))
+
+    def acceleration(actors: Actors) -> float:
+        return expert.acceleration(Snapshot(time_s=100.0, ego=ego, actors=actors, tls_states={}, route_index=centre,
+                                            ego_lane_id=route.lane_ids[centre]))
+
+    assert acceleration(Actors.empty()) > 0 > acceleration(car)

@@ -252,7 +252,8 @@ class ExpertAgent:
         nearest_distance = np.take_along_axis(distances, nearest_point[..., None], axis=2)[..., 0]
         inside = nearest_distance < half_width_m[idx, None]
         ego_speed_mps = max(ego.speed_mps, 3.0)
-        in_junction = self.route.lane_ids[min(front_index, len(self.route.lane_ids) - 1)].startswith(":")
+        # committed once its centre is inside: a front just past the entry can still stop at the line
+        in_junction = self.route.lane_ids[min(snapshot.route_index, len(self.route.lane_ids) - 1)].startswith(":")
         for row, actor in enumerate(idx):
             hits = np.flatnonzero(inside[row])
             if len(hits) == 0:
