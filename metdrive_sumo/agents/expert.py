@@ -114,10 +114,11 @@ class ExpertAgent:
 
     def reset(self, net: sumolib.net.Net, route: Route) -> None:
         self.route = route
-        widths_m = np.array([net.getLane(lane).getWidth() for lane in route.lane_ids])
+        lanes = [net.getLane(lane) for lane in route.lane_ids]
+        widths_m = np.array([lane.getWidth() for lane in lanes])
         exit_room_m = np.maximum(0.0, (widths_m - self.ego_params.width_m) / 2 - EXIT_MARGIN_M)
         self._path_xy_m = steerable_path(route.points_xy_m, exit_room_m)
-        limits = np.array([net.getLane(lane).getSpeed() for lane in route.lane_ids])
+        limits = np.array([lane.getSpeed() for lane in lanes])
         self._speed_cap_mps = np.minimum(limits, self.config.cruise_speed_mps)
         heading = np.unwrap(route.heading_rad)
         curvature = np.abs(np.gradient(heading)) if len(heading) > 1 else np.zeros(1)
