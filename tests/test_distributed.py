@@ -116,13 +116,13 @@ def test_a_sigkilled_process_liveliness_token_vanishes_for_a_subscriber():
 
 
 def test_three_workers_one_sigkilled_mid_route_give_one_record_per_job(tmp_path):
-    suite(tmp_path, (1, 2, 3, 4), length_m=300.0)
+    suite(tmp_path, (1, 2, 3, 4), length_m=1000.0)  # a job takes over 2 s even on an idle machine
     coord = coordinator(tmp_path, 17511)
     workers = [worker(tmp_path, 17511, name) for name in "abc"]
     try:
         victim = workers[0]
         wait_for(lambda: claimed_by(tmp_path, victim))
-        time.sleep(2.0)  # mid-route (or still loading: the job is lost either way)
+        time.sleep(0.5)  # loading or early in the route, never done: the job is lost either way
         victim_job = claimed_by(tmp_path, victim)[-1]["job"]
         os.killpg(victim.pid, signal.SIGKILL)
         watch = finish(start(tmp_path, "watch", "--connect", "tcp/127.0.0.1:17511", "--once"), 120)
