@@ -87,8 +87,8 @@ def spider(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 class _WaitingAtTheOppositeStopLine:
-    """A car standing at the end of ``edge``'s driving lane all episode; records the ego's closest
-    pass of that car's box grown by ``clearance_m`` on every side."""
+    """A car standing at the end of ``edge``'s driving lane all episode; ``touched`` says whether the ego's
+    box ever overlapped that car's box grown by ``clearance_m`` on every side."""
 
     def __init__(self, edge: str, clearance_m: float) -> None:
         self.edge, self.clearance_m, self.touched = edge, clearance_m, False
