@@ -33,6 +33,8 @@ from metdrive_sumo.evaluation.runner import RouteJob, run_route
 from metdrive_sumo.evaluation.worker import record
 from metdrive_sumo.evaluation.suite import net_label
 from metdrive_sumo.sensors import RigConfig
+from metdrive_sumo.studies.staging import LightStage, StageSpec
+from metdrive_sumo.studies.traffic_lights import StudyJob, stage_payload
 from metdrive_sumo.types import Control, Route, Snapshot
 
 
@@ -173,42 +175,54 @@ class CollectedEpisode:
     status: str
 
 
-def episode_path(out_dir: Path, job: RouteJob, takeover: TakeoverConfig | None = None) -> Path:
-    """``NET-III.mcap``; takeover episodes are ``dagger-sSEED-NET-III.mcap`` so they sit beside expert ones."""
-    prefix = f"dagger-s{job.seed - job.index}-" if takeover else ""
-    return out_dir / f"{prefix}{net_label(job.net)}-{job.index:03d}.mcap"
+CollectJob = RouteJob | StudyJob  # a random route, or a staged light encounter of the traffic-light study
 
 
-def collect_episode(job: RouteJob, out_dir: Path, preset: str = "lite", perturbation: PerturbationConfig | None = None,
+def route_and_stage(job: CollectJob) -> tuple[RouteJob, StageSpec | None]:
+    """The route a collect job drives and the light stage it plays (None: the lights run their programs)."""
+    return (job.route, job.stage) if isinstance(job, StudyJob) else (job, None)
+
+
+def episode_path(out_dir: Path, job: CollectJob, takeover: TakeoverConfig | None = None) -> Path:
+    """``NET-III.mcap``, or ``FAMILY-TOWN-SEED.mcap`` for a staged encounter (its study route id); takeover
+    episodes are ``dagger-sSEED-...`` so they sit beside expert ones."""
+    route, stage = route_and_stage(job)
+    prefix = f"dagger-s{route.seed - route.index}-" if takeover and stage is None else "dagger-" if takeover else ""
+    name = route.route_id if stage is not None else f"{net_label(route.net)}-{route.index:03d}"
+    return out_dir / f"{prefix}{name}.mcap"
+
+
+def collect_episode(job: CollectJob, out_dir: Path, preset: str = "lite", perturbation: PerturbationConfig | None = None,
                     takeover: TakeoverConfig | None = None) -> CollectedEpisode:
     """Drive one job with the expert (perturbed, or taking turns with a learner, if configured) and record it
-    (in this process)."""
+    (in this process); a staged encounter's light is staged as the traffic-light study stages it."""
     from metdrive_sumo.agents.expert import ExpertAgent
     from metdrive_sumo.data.recorder import Recorder
 
+    route, stage = route_and_stage(job)
     agent: Agent = ExpertAgent()
     if perturbation is not None:
-        agent = PerturbedAgent(agent, job.seed, perturbation, job.policy_hz)
+        agent = PerturbedAgent(agent, route.seed, perturbation, route.policy_hz)
     if takeover is not None:
         from metdrive_sumo.agents.metdrive import MetDriveAgent  # torch: only where a learner drives
         from metdrive_sumo.model.inference import use_driving_threads
 
         use_driving_threads()
         # without the LiDAR brake, as the shipped recipe's DAgger round drove: the expert takes over anyway
-        learner = MetDriveAgent(takeover.checkpoint, seed=job.seed, lidar_brake=False)
-        agent = TakeoverAgent(agent, learner, job.seed, takeover, job.policy_hz)
+        learner = MetDriveAgent(takeover.checkpoint, seed=route.seed, lidar_brake=False)
+        agent = TakeoverAgent(agent, learner, route.seed, takeover, route.policy_hz)
     path = episode_path(out_dir, job, takeover)
     with Recorder(path, agent, RigConfig.preset(preset)) as recorder:
-        record = run_route(job, agent, [recorder])
+        record = run_route(route, agent, [recorder] if stage is None else [LightStage(stage), recorder])
     return CollectedEpisode(path, recorder.frames, recorder.perturbed_frames, record.duration_game_s, record.status)
 
 
-def is_recorded(job: RouteJob, out_dir: Path, takeover: TakeoverConfig | None = None) -> bool:
+def is_recorded(job: CollectJob, out_dir: Path, takeover: TakeoverConfig | None = None) -> bool:
     """Whether job's episode file is in out_dir (a file there is complete: recordings appear by rename)."""
     return episode_path(out_dir, job, takeover).exists()
 
 
-def missing_jobs(jobs: list[RouteJob], out_dir: Path, takeover: TakeoverConfig | None = None) -> list[RouteJob]:
+def missing_jobs(jobs: list[CollectJob], out_dir: Path, takeover: TakeoverConfig | None = None) -> list[CollectJob]:
     """The jobs whose episode is not recorded in out_dir yet."""
     return [job for job in jobs if not is_recorded(job, out_dir, takeover)]
 
@@ -216,8 +230,8 @@ def missing_jobs(jobs: list[RouteJob], out_dir: Path, takeover: TakeoverConfig |
 INFRA_RETRIES = 2  # an episode whose worker process dies is recorded again this many times
 
 
-def collect(jobs: list[RouteJob], out_dir: Path, *, preset: str = "lite", perturbation: PerturbationConfig | None = None,
-            workers: int = 2, on_episode: Callable[[RouteJob, CollectedEpisode], None] = lambda job, ep: None,
+def collect(jobs: list[CollectJob], out_dir: Path, *, preset: str = "lite", perturbation: PerturbationConfig | None = None,
+            workers: int = 2, on_episode: Callable[[CollectJob, CollectedEpisode], None] = lambda job, ep: None,
             takeover: TakeoverConfig | None = None, retries: int = INFRA_RETRIES) -> list[CollectedEpisode]:
     """Record every job whose episode is not in out_dir yet, each in a process of its own, `workers` at a
     time; the episodes recorded, in job order.
@@ -243,7 +257,9 @@ def collect(jobs: list[RouteJob], out_dir: Path, *, preset: str = "lite", pertur
         while queue or running:
             while queue and len(running) < workers:
                 i = queue.popleft()
-                process, conn = start_worker_process(context, record, (asdict(jobs[i]), *plain), f"collect {i}")
+                route, stage = route_and_stage(jobs[i])
+                payload = None if stage is None else stage_payload(jobs[i])
+                process, conn = start_worker_process(context, record, (asdict(route), *plain, payload), f"collect {i}")
                 running[process.sentinel] = (i, process, conn)
             ready = wait([*running, *(conn for _, _, conn in running.values())])
             for sentinel, (i, process, conn) in [(s, task) for s, task in running.items()

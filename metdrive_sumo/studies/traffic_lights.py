@@ -113,12 +113,12 @@ def _check_family(family: dict, where: str) -> None:
 
 
 def _family_jobs(family: dict, where: str, nets: dict[str, sumolib.net.Net], episodes: int | None,
-                 seed: int) -> list[StudyJob]:
+                 seed: int, towns: list[str] | None) -> list[StudyJob]:
     _check_family(family, where)
     turn, traffic = family.get("turn", "straight"), family.get("traffic", "light")
     expect = Expectation(family["expect"], tuple(family.get("allowed", ("correct",))), tuple(family.get("status", ())),
                          family.get("letters", ""), family.get("only_letters", ""), family.get("collisions", False))
-    towns = family["towns"]
+    towns = towns or family["towns"]
     count = episodes or len(towns) * len(family["seeds"])
     seeds = episode_seeds(family["seeds"], -(-count // len(towns)))
     jobs = []
@@ -140,10 +140,10 @@ def _family_jobs(family: dict, where: str, nets: dict[str, sumolib.net.Net], epi
 
 
 def study_jobs(path: str | Path, episodes: int | None = None, seed: int = 0,
-               families: list[str] | None = None) -> list[StudyJob]:
+               families: list[str] | None = None, towns: list[str] | None = None) -> list[StudyJob]:
     """Every job of a study file (or of the named ``families``), numbered in file order.
 
-    Episode k of a family drives town ``towns[k mod T]`` with seed ``seed + seeds'[k div T]`` (seeds':
+    Episode k of a family drives town ``towns[k mod T]`` (the family's towns, or ``towns`` for all) with seed ``seed + seeds'[k div T]`` (seeds':
     the family's seeds, then the integers after its largest) and the k-th value of each list-valued
     stage parameter; ``episodes`` (default: towns x seeds) per family."""
     data = read_toml(path, StudyError, "study")
@@ -156,7 +156,7 @@ def study_jobs(path: str | Path, episodes: int | None = None, seed: int = 0,
         raise StudyError(f"{path}: no family {unknown[0]!r} (known: {', '.join(map(str, names))})")
     nets: dict[str, sumolib.net.Net] = {}
     jobs = [job for index, family in enumerate(found) if families is None or family.get("name") in families
-            for job in _family_jobs(family, f"{path}: family[{index}]", nets, episodes, seed)]
+            for job in _family_jobs(family, f"{path}: family[{index}]", nets, episodes, seed, towns)]
     return [StudyJob(RouteJob(**{**vars(job.route), "index": index}), job.family, job.stage, job.expect)
             for index, job in enumerate(jobs)]
 

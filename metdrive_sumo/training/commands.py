@@ -10,6 +10,7 @@ from metdrive_sumo.cli_options import (UsageError, add_command, add_recipe_optio
                                        add_traffic_options, positive_float, positive_int, train_recipe)
 from metdrive_sumo.console import make_console
 from metdrive_sumo.sensors.rig import SENSOR_PRESETS
+from metdrive_sumo.studies.command import STUDY_FILES
 from metdrive_sumo.training.recipe import TrainRecipe
 
 console = make_console()
@@ -19,8 +20,13 @@ DAGGER_SEED_STRIDE = 1000  # DAgger round r collects its routes from seed + r * 
 def add_collect_parser(commands: argparse._SubParsersAction) -> None:
     collect = add_command(commands, "collect", "record expert episodes over many routes: the training dataset",
                        _collect)
-    collect.add_argument("--nets", nargs="+", metavar="NET", required=True, help="random routes on these nets")
-    add_route_set_options(collect, "routes per net")
+    collect.add_argument("--nets", nargs="+", metavar="NET", required=True,
+                         help="random routes on these nets; with --study, the towns every family drives")
+    add_route_set_options(collect, "routes per net; with --study, episodes per family")
+    collect.add_argument("--study", choices=sorted(STUDY_FILES),
+                         help="record the study's staged light encounters (with --seed added to their seeds, as "
+                              "`study` does) instead of random routes; --route-length and --traffic do not apply")
+    collect.add_argument("--families", nargs="+", metavar="NAME", help="with --study: only these families")
     collect.add_argument("--out", type=Path, required=True, help="folder of the recorded episodes")
     collect.add_argument("--preset", choices=SENSOR_PRESETS, default="lite", help="sensor rig")
     collect.add_argument("--perturb", action="store_true",
@@ -67,21 +73,26 @@ def add_pipeline_parser(commands: argparse._SubParsersAction) -> None:
 
 
 def _collect(args: argparse.Namespace) -> None:
+    if args.families and not args.study:
+        raise UsageError("collect --families needs --study")
     _collect_episodes(nets=args.nets, routes=args.routes, route_length_m=args.route_length, traffic=args.traffic,
                       seed=args.seed, workers=args.workers, out=args.out, preset=args.preset, perturb=args.perturb,
-                      learner=args.learner)
+                      learner=args.learner, study=args.study, families=args.families)
 
 
 def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float, traffic: str, seed: int,
-                      workers: int, out: Path, preset: str, perturb: bool, learner: Path | None) -> None:
-    """`collect`: record the expert (perturbed, or taking turns with ``learner``) on seeded random routes."""
+                      workers: int, out: Path, preset: str, perturb: bool, learner: Path | None,
+                      study: str | None = None, families: list[str] | None = None) -> None:
+    """`collect`: record the expert (perturbed, or taking turns with ``learner``) on seeded random routes, or
+    on a study's staged encounters."""
     import time
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from metdrive_sumo.data.collect import CollectedEpisode, PerturbationConfig, TakeoverConfig, collect, missing_jobs
-    from metdrive_sumo.evaluation.runner import RouteJob
+    from metdrive_sumo.data.collect import (CollectedEpisode, CollectJob, PerturbationConfig, TakeoverConfig, collect,
+                                            missing_jobs)
     from metdrive_sumo.evaluation.suite import random_route_jobs
+    from metdrive_sumo.studies.traffic_lights import study_jobs
     from metdrive_sumo.world.towns import resolve_net
 
     if routes < 1:
@@ -94,19 +105,21 @@ def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float
 
         load_checkpoint(learner)  # a missing or corrupt checkpoint fails before any worker starts
         takeover = TakeoverConfig(str(learner))
-    jobs = random_route_jobs(nets, routes, route_length_m, traffic, seed)
+    jobs = (study_jobs(STUDY_FILES[study], routes, seed, families, list(nets)) if study
+            else random_route_jobs(nets, routes, route_length_m, traffic, seed))
     driver = f"{'perturbed ' if perturb else ''}expert" + (f" taking turns with {learner}" if takeover else "")
     missing = missing_jobs(jobs, out, takeover)
     if not missing:
         console.print(f"all {len(jobs)} episodes are in {out}: nothing to record")
         return
-    console.print(f"{len(jobs)} episodes ({len(jobs) - len(missing)} on disk), {preset} sensors, {traffic} traffic, "
+    where = f"staged light encounters of {study}" if study else f"{traffic} traffic"
+    console.print(f"{len(jobs)} episodes ({len(jobs) - len(missing)} on disk), {preset} sensors, {where}, "
                   f"{driver}, {workers} workers -> {out}")
     started_s, totals = time.perf_counter(), {"sim_s": 0.0, "frames": 0, "perturbed": 0}
     progress = Progress(TextColumn("[bold]collect"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("{task.fields[status]}"), TimeElapsedColumn(), console=console)
 
-    def on_episode(job: RouteJob, episode: CollectedEpisode) -> None:
+    def on_episode(job: CollectJob, episode: CollectedEpisode) -> None:
         totals["sim_s"] += episode.sim_s
         totals["frames"] += episode.frames
         totals["perturbed"] += episode.perturbed_frames
