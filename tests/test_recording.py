@@ -370,6 +370,20 @@ def test_cli_collect_writes_one_episode_per_route_and_a_dataset(cli, tmp_path: P
     assert [e["seed"] for e in dataset.manifest["episodes"]] == [4, 5] and len(dataset) > 100
 
 
+def test_cli_collect_study_records_the_staged_light_of_each_encounter(cli, tmp_path: Path) -> None:
+    done = cli("collect", "--study", "traffic-lights", "--families", "red-wait-green", "--nets", "town01",
+               "--routes", "1", "--seed", "500", "--out", "data", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert [p.name for p in (tmp_path / "data").iterdir()] == ["red-wait-green-town01-500.mcap"]
+    episode = read_episode(tmp_path / "data" / "red-wait-green-town01-500.mcap")
+    assert episode.info.route_id == "red-wait-green-town01-500" and len(episode.info.route_edges) == 2
+    near = [letter for letter, distance_m in zip(episode.light_states, episode.light_distances_m) if distance_m < 30]
+    speed_mps = episode.states[:, COLUMNS["speed_mps"]]
+    assert set(near) == {"r", "G"} and near.index("G") > near.index("r")  # held at red, then released to green
+    assert speed_mps[[i for i, letter in enumerate(episode.light_states) if letter == "r"][-1]] < 0.1  # waited
+    assert len(EpisodeDataset(tmp_path / "data")) > 100
+
+
 def recording_workers(pid: int) -> list[int]:
     """The child processes of ``pid`` that have loaded libsumo: collect's workers."""
     children = [int(c) for task in Path(f"/proc/{pid}/task").iterdir()
@@ -438,6 +452,9 @@ def test_collect_survives_a_killed_worker_stops_on_ctrl_c_and_resumes_with_the_m
     (("collect", "--nets", "town99", "--out", "data"), "town99"),
     (("collect", "--nets", "town02", "--out", "afile"), "afile"),
     (("collect", "--nets", "town02", "--out", "data", "--preset", "huge"), "invalid choice"),
+    (("collect", "--nets", "town02", "--out", "data", "--families", "dilemma-zone"), "--families needs --study"),
+    (("collect", "--study", "traffic-lights", "--families", "nope", "--nets", "town01", "--out", "data"), "nope"),
+    (("collect", "--study", "traffic-lights", "--nets", "town06", "--out", "data"), "no signalized"),
 ])
 def test_bad_paths_give_one_error_line(bad_input, tmp_path: Path, args: tuple[str, ...], message: str) -> None:
     (tmp_path / "afile").write_text("not a folder, not a recording")
