@@ -238,6 +238,14 @@ def test_red_runners_cross_on_red() -> None:
     assert ran_red
 
 
+def test_a_conflict_on_roads_without_sidewalks_stages_no_walk_and_drives_to_the_end(cli, tmp_path: Path) -> None:
+    """town07's rural roads have no sidewalk; a staged walk across them segfaulted SUMO every time."""
+    done = cli("collect", "--study", "traffic-lights", "--families", "turn-left-oncoming", "--nets", "town07",
+               "--routes", "1", "--seed", "501", "--workers", "1", "--out", "data", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "turn-left-oncoming-town07-501.mcap: Completed" in done.stdout
+
+
 # ---------------------------------------------------------------- the study file
 
 

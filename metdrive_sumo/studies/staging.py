@@ -196,7 +196,8 @@ class LightStage:
         return self._route.lane_ids[index].rsplit("_", 1)[0]
 
     def _trigger_conflict(self) -> None:
-        """Oncoming vehicles on every other approach green with the ego, pedestrians on every crossing green."""
+        """Oncoming vehicles on every other approach green with the ego, pedestrians on every crossing green
+        whose roads have sidewalks."""
         links = libsumo.trafficlight.getControlledLinks(self.tls)
         state = libsumo.trafficlight.getRedYellowGreenState(self.tls)
         own_lane = self._route.lane_ids[self._stop_index - 1]
@@ -214,8 +215,8 @@ class LightStage:
                                     departLane=from_lane.rsplit("_", 1)[1], departSpeed="max")
         for n, crossing_lane in enumerate(crossings):
             crossed = [edge.getID() for edge in self._world.net.getLane(crossing_lane).getEdge().getCrossingEdges()]
-            if len(crossed) < 2:
-                continue
+            if len(crossed) < 2 or not all(map(self._has_sidewalk, crossed)):
+                continue  # SUMO 1.28 segfaults on a walk between road lanes without sidewalks (town07's rural roads)
             node = crossing_lane[1:].rsplit("_c", 1)[0]
             for k in range(self.spec.count):
                 pid = f"crosser{n}_{k}"
@@ -224,6 +225,9 @@ class LightStage:
                 libsumo.person.appendWalkingStage(pid, [start, goal], self._near_node_m(goal, node, 3.0))
         self._log(f"conflicts: {len(starts)} approaches x {self.spec.count} vehicles, "
                   f"{len(crossings)} crossings x {self.spec.count} pedestrians")
+
+    def _has_sidewalk(self, edge_id: str) -> bool:
+        return any(lane.getPermissions() == {"pedestrian"} for lane in self._world.net.getEdge(edge_id).getLanes())
 
     def _near_node_m(self, edge_id: str, node: str, margin_m: float) -> float:
         """A position on ``edge_id`` ``margin_m`` from its end at ``node``."""
