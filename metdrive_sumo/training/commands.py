@@ -25,8 +25,10 @@ def add_collect_parser(commands: argparse._SubParsersAction) -> None:
     add_route_set_options(collect, "routes per net; with --study, episodes per family")
     collect.add_argument("--study", choices=sorted(STUDY_FILES),
                          help="record the study's staged light encounters (with --seed added to their seeds, as "
-                              "`study` does) instead of random routes; --route-length and --traffic do not apply")
-    collect.add_argument("--families", nargs="+", metavar="NAME", help="with --study: only these families")
+                              "`study` does) instead of random routes; --route-length and --traffic do not apply "
+                              "(default: random routes)")
+    collect.add_argument("--families", nargs="+", metavar="NAME",
+                         help="with --study: only these families (default: all)")
     collect.add_argument("--out", type=Path, required=True, help="folder of the recorded episodes")
     collect.add_argument("--preset", choices=SENSOR_PRESETS, default="lite", help="sensor rig")
     collect.add_argument("--perturb", action="store_true",
