@@ -185,11 +185,12 @@ def route_and_stage(job: CollectJob) -> tuple[RouteJob, StageSpec | None]:
 
 def episode_path(out_dir: Path, job: CollectJob, takeover: TakeoverConfig | None = None) -> Path:
     """``NET-III.mcap``, or ``FAMILY-TOWN-SEED.mcap`` for a staged encounter (its study route id); takeover
-    episodes are ``dagger-sSEED-...`` so they sit beside expert ones."""
+    episodes are ``dagger-sSEED-NET-III.mcap`` and ``dagger-FAMILY-TOWN-SEED.mcap``, beside expert ones."""
     route, stage = route_and_stage(job)
-    prefix = f"dagger-s{route.seed - route.index}-" if takeover and stage is None else "dagger-" if takeover else ""
-    name = route.route_id if stage is not None else f"{net_label(route.net)}-{route.index:03d}"
-    return out_dir / f"{prefix}{name}.mcap"
+    if stage is not None:  # the study's route id names the family, town and seed
+        return out_dir / f"{'dagger-' if takeover else ''}{route.route_id}.mcap"
+    prefix = f"dagger-s{route.seed - route.index}-" if takeover else ""
+    return out_dir / f"{prefix}{net_label(route.net)}-{route.index:03d}.mcap"
 
 
 def collect_episode(job: CollectJob, out_dir: Path, preset: str = "lite", perturbation: PerturbationConfig | None = None,
