@@ -232,7 +232,8 @@ class TownGeometry:
         )
 
 
-def _is_sidewalk(lane: sumolib.net.lane.Lane) -> bool:
+def is_sidewalk(lane: sumolib.net.lane.Lane) -> bool:
+    """A lane for pedestrians that cars may not use."""
     return lane.allows("pedestrian") and not lane.allows("passenger")
 
 
@@ -330,7 +331,7 @@ def _build(net: sumolib.net.Net) -> TownGeometry:
             elif function == "crossing":
                 add("crossings", _strip(shape, half, -half), lane.getID())
                 add("zebra", _zebra(shape, lane.getWidth()), lane.getID())
-            elif function in ("", "internal") and len(shape) >= 2 and _is_sidewalk(lane):
+            elif function in ("", "internal") and len(shape) >= 2 and is_sidewalk(lane):
                 add("sidewalks", _strip(shape, half, -half), lane.getID())
             elif function in ("", "internal") and len(shape) >= 2 and _is_driving(lane):
                 quads = _strip(shape, half, -half)

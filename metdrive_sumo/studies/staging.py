@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import libsumo
 
+from metdrive_sumo.sensors.geometry import is_sidewalk
 from metdrive_sumo.types import GREEN_LETTERS, RED_LETTERS, STANDING_MPS, YELLOW_LETTERS, Control, Snapshot
 from metdrive_sumo.world.sumo import EGO_ID
 
@@ -227,7 +228,7 @@ class LightStage:
                   f"{len(crossings)} crossings x {self.spec.count} pedestrians")
 
     def _has_sidewalk(self, edge_id: str) -> bool:
-        return any(lane.getPermissions() == {"pedestrian"} for lane in self._world.net.getEdge(edge_id).getLanes())
+        return any(map(is_sidewalk, self._world.net.getEdge(edge_id).getLanes()))
 
     def _near_node_m(self, edge_id: str, node: str, margin_m: float) -> float:
         """A position on ``edge_id`` ``margin_m`` from its end at ``node``."""

@@ -143,9 +143,9 @@ def study_jobs(path: str | Path, episodes: int | None = None, seed: int = 0,
                families: list[str] | None = None, towns: list[str] | None = None) -> list[StudyJob]:
     """Every job of a study file (or of the named ``families``), numbered in file order.
 
-    Episode k of a family drives town ``towns[k mod T]`` (the family's towns, or ``towns`` for all) with seed ``seed + seeds'[k div T]`` (seeds':
-    the family's seeds, then the integers after its largest) and the k-th value of each list-valued
-    stage parameter; ``episodes`` (default: towns x seeds) per family."""
+    Episode k of a family drives town ``towns[k mod T]`` (the family's towns, or ``towns`` for all) with
+    seed ``seed + seeds'[k div T]`` (seeds': the family's seeds, then the integers after its largest) and
+    the k-th value of each list-valued stage parameter; ``episodes`` (default: towns x seeds) per family."""
     data = read_toml(path, StudyError, "study")
     found = data.get("family", [])
     if not found:
