@@ -170,6 +170,9 @@ def add_recipe_options(parser: argparse.ArgumentParser, with_model: bool = True)
     option("--light-green-weight", "light_green_weight", "weigh the light head's loss W times on frames standing at "
            "a green light's stop line (rare in the data: against reading a standstill as red)", type=float,
            metavar="W")
+    option("--light-head-only", "light_head_only", "with --init: fine-tune the light head alone, every other "
+           "weight frozen, on every frame including perturbed ones (a light label is the frame's own)",
+           action="store_true")
     option("--path-points", "path_points", "train a path head predicting N points 1 m apart along the way ahead, and "
            "steer along them (TransFuser++'s path checkpoints; 0: no head, steer by the waypoints)", type=int,
            metavar="N")

@@ -384,6 +384,25 @@ def test_cli_collect_study_records_the_staged_light_of_each_encounter(cli, tmp_p
     assert len(EpisodeDataset(tmp_path / "data")) > 100
 
 
+def test_holds_at_green_stand_the_ego_at_a_green_line_on_flagged_frames_the_light_head_may_use(cli, tmp_path: Path) -> None:
+    done = cli("collect", "--study", "traffic-lights", "--families", "red-wait-green", "--nets", "town01",
+               "--routes", "1", "--seed", "602", "--hold-at-green", "--out", "data", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    path = tmp_path / "data" / "hold-red-wait-green-town01-602.mcap"
+    episode = read_episode(path)
+    speed_mps = episode.states[:, COLUMNS["speed_mps"]]
+    standing_at_green = np.array([letter in "gG" and 0 <= distance_m < 20 for letter, distance_m in
+                                  zip(episode.light_states, episode.light_distances_m)]) & (speed_mps < 0.1)
+    held = standing_at_green & episode.perturbed
+    assert held.sum() >= 20  # at least 2 s standing at a green line, every such frame flagged
+    assert episode.perturbed[~standing_at_green].sum() < 10  # only the braking before the stand besides
+    assert episode.result["status"] == "Completed" and speed_mps[np.flatnonzero(held)[-1]:].max() > 3.0  # drove on
+    plain, every = EpisodeDataset(tmp_path / "data"), EpisodeDataset(tmp_path / "data", keep_perturbed=True)
+    assert not set(np.flatnonzero(held)) & set(plain.frames.tolist())  # no trajectory label holds the stand
+    assert set(np.flatnonzero(held)[:-40]) <= set(every.frames.tolist())
+    assert all(every[i]["light_hazard"] == 0 for i in np.searchsorted(every.frames, np.flatnonzero(held)[:5]))
+
+
 def recording_workers(pid: int) -> list[int]:
     """The child processes of ``pid`` that have loaded libsumo: collect's workers."""
     children = [int(c) for task in Path(f"/proc/{pid}/task").iterdir()

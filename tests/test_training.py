@@ -339,6 +339,22 @@ def test_fine_tuning_starts_from_the_given_weights(data, tmp_path) -> None:
                                                init_from=str(first.last_path)), threads=1, quiet=True)
 
 
+def test_the_light_head_alone_can_be_fine_tuned_with_every_other_weight_kept(data, tmp_path) -> None:
+    small = tiny(data, per_episode=4)
+    first = train(small, tmp_path / "first", plain(epochs=1, batch_size=4, val_fraction=0.5, light_weight=1.0),
+                  threads=1, quiet=True)
+    tuned = train(small, tmp_path / "tuned", plain(epochs=2, batch_size=4, lr=1e-2, val_fraction=0.5, light_weight=1.0,
+                                                   init_from=str(first.last_path), light_head_only=True),
+                  threads=1, quiet=True)
+    start, after = load_checkpoint(first.last_path)[0].state_dict(), load_checkpoint(tuned.last_path)[0].state_dict()
+    changed = {name for name in start if not torch.equal(start[name], after[name])}
+    assert changed and all(name.startswith("perception.light_head.") for name in changed)  # BatchNorm stats too
+    best_epoch = min(tuned.history, key=lambda row: row["val_light"])["epoch"]
+    assert load_checkpoint(tuned.best_path)[2]["epoch"] == best_epoch
+    with pytest.raises(ValueError, match="needs init_from"):
+        TrainRecipe(light_head_only=True)
+
+
 def test_bad_training_input_is_a_clear_error(data, tmp_path) -> None:
     small = tiny(data, per_episode=4)
     with pytest.raises(ValueError, match="do not fill one batch"):

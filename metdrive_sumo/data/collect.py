@@ -27,6 +27,7 @@ import numpy as np
 import sumolib
 
 from metdrive_sumo.agents.base import Agent
+from metdrive_sumo.data.holds import GreenHoldAgent, HoldConfig
 from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.evaluation.pool import death_reason, reap, start_worker_process
 from metdrive_sumo.evaluation.runner import RouteJob, run_route
@@ -183,20 +184,24 @@ def route_and_stage(job: CollectJob) -> tuple[RouteJob, StageSpec | None]:
     return (job.route, job.stage) if isinstance(job, StudyJob) else (job, None)
 
 
-def episode_path(out_dir: Path, job: CollectJob, takeover: TakeoverConfig | None = None) -> Path:
+def episode_path(out_dir: Path, job: CollectJob, takeover: TakeoverConfig | None = None,
+                 holds: HoldConfig | None = None) -> Path:
     """``NET-III.mcap``, or ``FAMILY-TOWN-SEED.mcap`` for a staged encounter (its study route id); takeover
-    episodes are ``dagger-sSEED-NET-III.mcap`` and ``dagger-FAMILY-TOWN-SEED.mcap``, beside expert ones."""
+    episodes are ``dagger-sSEED-NET-III.mcap`` and ``dagger-FAMILY-TOWN-SEED.mcap``, beside expert ones;
+    with holds at green lights the name begins with ``hold-``."""
     route, stage = route_and_stage(job)
+    hold = "hold-" if holds else ""
     if stage is not None:  # the study's route id names the family, town and seed
-        return out_dir / f"{'dagger-' if takeover else ''}{route.route_id}.mcap"
+        return out_dir / f"{hold}{'dagger-' if takeover else ''}{route.route_id}.mcap"
     prefix = f"dagger-s{route.seed - route.index}-" if takeover else ""
-    return out_dir / f"{prefix}{net_label(route.net)}-{route.index:03d}.mcap"
+    return out_dir / f"{hold}{prefix}{net_label(route.net)}-{route.index:03d}.mcap"
 
 
 def collect_episode(job: CollectJob, out_dir: Path, preset: str = "lite", perturbation: PerturbationConfig | None = None,
-                    takeover: TakeoverConfig | None = None) -> CollectedEpisode:
-    """Drive one job with the expert (perturbed, or taking turns with a learner, if configured) and record it
-    (in this process); a staged encounter's light is staged as the traffic-light study stages it."""
+                    takeover: TakeoverConfig | None = None, holds: HoldConfig | None = None) -> CollectedEpisode:
+    """Drive one job with the expert (perturbed, or taking turns with a learner, and holding at green lights,
+    if configured) and record it (in this process); a staged encounter's light is staged as the
+    traffic-light study stages it."""
     from metdrive_sumo.agents.expert import ExpertAgent
     from metdrive_sumo.data.recorder import Recorder
 
@@ -212,20 +217,24 @@ def collect_episode(job: CollectJob, out_dir: Path, preset: str = "lite", pertur
         # without the LiDAR brake, as the shipped recipe's DAgger round drove: the expert takes over anyway
         learner = MetDriveAgent(takeover.checkpoint, seed=route.seed, lidar_brake=False)
         agent = TakeoverAgent(agent, learner, route.seed, takeover, route.policy_hz)
-    path = episode_path(out_dir, job, takeover)
+    if holds is not None:
+        agent = GreenHoldAgent(agent, route.seed, holds, route.policy_hz)
+    path = episode_path(out_dir, job, takeover, holds)
     with Recorder(path, agent, RigConfig.preset(preset)) as recorder:
         record = run_route(route, agent, [recorder] if stage is None else [LightStage(stage), recorder])
     return CollectedEpisode(path, recorder.frames, recorder.perturbed_frames, record.duration_game_s, record.status)
 
 
-def is_recorded(job: CollectJob, out_dir: Path, takeover: TakeoverConfig | None = None) -> bool:
+def is_recorded(job: CollectJob, out_dir: Path, takeover: TakeoverConfig | None = None,
+                holds: HoldConfig | None = None) -> bool:
     """Whether job's episode file is in out_dir (a file there is complete: recordings appear by rename)."""
-    return episode_path(out_dir, job, takeover).exists()
+    return episode_path(out_dir, job, takeover, holds).exists()
 
 
-def missing_jobs(jobs: list[CollectJob], out_dir: Path, takeover: TakeoverConfig | None = None) -> list[CollectJob]:
+def missing_jobs(jobs: list[CollectJob], out_dir: Path, takeover: TakeoverConfig | None = None,
+                 holds: HoldConfig | None = None) -> list[CollectJob]:
     """The jobs whose episode is not recorded in out_dir yet."""
-    return [job for job in jobs if not is_recorded(job, out_dir, takeover)]
+    return [job for job in jobs if not is_recorded(job, out_dir, takeover, holds)]
 
 
 INFRA_RETRIES = 2  # an episode whose worker process dies is recorded again this many times
@@ -233,7 +242,8 @@ INFRA_RETRIES = 2  # an episode whose worker process dies is recorded again this
 
 def collect(jobs: list[CollectJob], out_dir: Path, *, preset: str = "lite", perturbation: PerturbationConfig | None = None,
             workers: int = 2, on_episode: Callable[[CollectJob, CollectedEpisode], None] = lambda job, ep: None,
-            takeover: TakeoverConfig | None = None, retries: int = INFRA_RETRIES) -> list[CollectedEpisode]:
+            takeover: TakeoverConfig | None = None, holds: HoldConfig | None = None,
+            retries: int = INFRA_RETRIES) -> list[CollectedEpisode]:
     """Record every job whose episode is not in out_dir yet, each in a process of its own, `workers` at a
     time; the episodes recorded, in job order.
 
@@ -248,8 +258,8 @@ def collect(jobs: list[CollectJob], out_dir: Path, *, preset: str = "lite", pert
         raise ConfigError(f"collect needs at least one worker, got {workers}")
     out_dir.mkdir(parents=True, exist_ok=True)
     plain = (str(out_dir), preset, None if perturbation is None else asdict(perturbation),
-             None if takeover is None else asdict(takeover))
-    queue = deque(i for i, job in enumerate(jobs) if not is_recorded(job, out_dir, takeover))
+             None if takeover is None else asdict(takeover), None if holds is None else asdict(holds))
+    queue = deque(i for i, job in enumerate(jobs) if not is_recorded(job, out_dir, takeover, holds))
     results: dict[int, CollectedEpisode] = {}
     deaths: Counter[int] = Counter()
     context = multiprocessing.get_context("spawn")
@@ -269,7 +279,7 @@ def collect(jobs: list[CollectJob], out_dir: Path, *, preset: str = "lite", pert
                 del running[sentinel]
                 reap(process, conn)
                 if episode is None:
-                    path, reason = episode_path(out_dir, jobs[i], takeover), death_reason(process)
+                    path, reason = episode_path(out_dir, jobs[i], takeover, holds), death_reason(process)
                     part_path(path).unlink(missing_ok=True)
                     deaths[i] += 1
                     if deaths[i] <= retries:
@@ -285,7 +295,7 @@ def collect(jobs: list[CollectJob], out_dir: Path, *, preset: str = "lite", pert
             process.terminate()
         for i, process, conn in running.values():
             reap(process, conn)
-            part_path(episode_path(out_dir, jobs[i], takeover)).unlink(missing_ok=True)
+            part_path(episode_path(out_dir, jobs[i], takeover, holds)).unlink(missing_ok=True)
     return [results[i] for i in sorted(results)]
 
 

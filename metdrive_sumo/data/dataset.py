@@ -252,7 +252,8 @@ class EpisodeDataset(torch.utils.data.Dataset):
     by TransFuser's controller following the recorded path (features.controller_controls), which is
     what a learned agent's history holds in the closed loop, with the controller's ``steer_gain``
     (control.pid.ControllerConfig), steering along the path when the model has a path head.
-    ``target_rule`` places the target points (world.route.with_target_rule).
+    ``target_rule`` places the target points (world.route.with_target_rule). ``keep_perturbed`` keeps the
+    samples whose label window holds perturbed controls too (for labels of the frame itself, the light's).
 
     Attributes: ``manifest`` (the cache's manifest.json), ``content_hash``, ``frames`` ((S,) global
     frame of each sample), ``starts`` ((E + 1,) first frame of each episode, then N), ``states``
@@ -266,7 +267,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
                  control_smoothing_rows: int = TrainRecipe.control_smoothing_rows,
                  history_controls: str = TrainRecipe.history_controls, target_rule: str = TrainRecipe.target_rule,
                  steer_gain: float = TrainRecipe.steer_gain, num_path_points: int = 0,
-                 path_spacing_m: float = 1.0) -> None:
+                 path_spacing_m: float = 1.0, keep_perturbed: bool = False) -> None:
         self.folder = Path(folder)
         self.manifest = build_cache(self.folder, target_rule=target_rule)
         self.cache = self.folder / CACHE_DIR
@@ -287,7 +288,7 @@ class EpisodeDataset(torch.utils.data.Dataset):
                         for rows in episodes]
         self.states = np.concatenate([smooth_controls(rows, control_smoothing_rows) for rows in episodes])
         perturbed = np.load(self.cache / "perturbed.npy")
-        self.frames = self._sample_frames(perturbed)
+        self.frames = self._sample_frames(np.zeros_like(perturbed) if keep_perturbed else perturbed)
         self.arc_m = np.concatenate([track_arc_m(rows) for rows in episodes])  # per episode, from its first row
         self.path_known = self._path_known(perturbed)
         self._files: dict[str, np.ndarray] | None = None  # memory maps, opened per process on first use

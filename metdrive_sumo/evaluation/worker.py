@@ -66,7 +66,7 @@ def work(conn: Connection, parent_pid: int, job: dict, agent: dict, live_hz: flo
 
 
 def record(conn: Connection, parent_pid: int, job: dict, out_dir: str, preset: str, perturbation: dict | None,
-           takeover: dict | None, stage: dict | None) -> None:
+           takeover: dict | None, holds: dict | None, stage: dict | None) -> None:
     """Record one collect episode (`data.collect.collect_episode`; the RouteJob and the configurations as
     their fields, a staged encounter's `stage_payload`) and send its CollectedEpisode; Ctrl-C is the
     parent's to handle."""
@@ -75,11 +75,13 @@ def record(conn: Connection, parent_pid: int, job: dict, out_dir: str, preset: s
     from pathlib import Path
 
     from metdrive_sumo.data.collect import PerturbationConfig, TakeoverConfig, collect_episode
+    from metdrive_sumo.data.holds import HoldConfig
     from metdrive_sumo.evaluation.runner import RouteJob
     from metdrive_sumo.studies.traffic_lights import from_payload
 
     route = RouteJob(**job)
     conn.send(collect_episode(route if stage is None else from_payload(route, stage), Path(out_dir), preset,
                               None if perturbation is None else PerturbationConfig(**perturbation),
-                              None if takeover is None else TakeoverConfig(**takeover)))
+                              None if takeover is None else TakeoverConfig(**takeover),
+                              None if holds is None else HoldConfig(**holds)))
     conn.close()

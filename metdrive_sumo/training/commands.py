@@ -36,6 +36,9 @@ def add_collect_parser(commands: argparse._SubParsersAction) -> None:
     collect.add_argument("--learner", type=Path, metavar="PT",
                          help="DAgger: this checkpoint drives stretches and the expert takes over; "
                               "the expert's recoveries are the labels (default: the expert drives alone)")
+    collect.add_argument("--hold-at-green", action="store_true",
+                         help="stop and stand a few seconds at a seeded share of the green lights: light-head data "
+                              "of standing at a green line; the held frames are flagged (default: off)")
 
 
 def add_train_parser(commands: argparse._SubParsersAction) -> None:
@@ -79,20 +82,22 @@ def _collect(args: argparse.Namespace) -> None:
         raise UsageError("collect --families needs --study")
     _collect_episodes(nets=args.nets, routes=args.routes, route_length_m=args.route_length, traffic=args.traffic,
                       seed=args.seed, workers=args.workers, out=args.out, preset=args.preset, perturb=args.perturb,
-                      learner=args.learner, study=args.study, families=args.families)
+                      learner=args.learner, study=args.study, families=args.families, hold_at_green=args.hold_at_green)
 
 
 def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float, traffic: str, seed: int,
                       workers: int, out: Path, preset: str, perturb: bool, learner: Path | None,
-                      study: str | None = None, families: list[str] | None = None) -> None:
-    """`collect`: record the expert (perturbed, or taking turns with ``learner``) on seeded random routes, or
-    on a study's staged encounters."""
+                      study: str | None = None, families: list[str] | None = None,
+                      hold_at_green: bool = False) -> None:
+    """`collect`: record the expert (perturbed, or taking turns with ``learner``, holding at green lights if
+    asked) on seeded random routes, or on a study's staged encounters."""
     import time
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from metdrive_sumo.data.collect import (CollectedEpisode, CollectJob, PerturbationConfig, TakeoverConfig, collect,
                                             missing_jobs)
+    from metdrive_sumo.data.holds import HoldConfig
     from metdrive_sumo.evaluation.suite import random_route_jobs
     from metdrive_sumo.studies.traffic_lights import study_jobs
     from metdrive_sumo.world.towns import resolve_net
@@ -109,8 +114,10 @@ def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float
         takeover = TakeoverConfig(str(learner))
     jobs = (study_jobs(STUDY_FILES[study], routes, seed, families, list(nets)) if study
             else random_route_jobs(nets, routes, route_length_m, traffic, seed))
-    driver = f"{'perturbed ' if perturb else ''}expert" + (f" taking turns with {learner}" if takeover else "")
-    missing = missing_jobs(jobs, out, takeover)
+    holds = HoldConfig() if hold_at_green else None
+    driver = (f"{'perturbed ' if perturb else ''}expert" + (f" taking turns with {learner}" if takeover else "")
+              + (", holding at green lights" if holds else ""))
+    missing = missing_jobs(jobs, out, takeover, holds)
     if not missing:
         console.print(f"all {len(jobs)} episodes are in {out}: nothing to record")
         return
@@ -132,7 +139,7 @@ def _collect_episodes(*, nets: Sequence[str], routes: int, route_length_m: float
     with progress:
         task = progress.add_task("collect", total=len(missing), status="")
         episodes = collect(jobs, out, preset=preset, perturbation=PerturbationConfig() if perturb else None,
-                           workers=workers, on_episode=on_episode, takeover=takeover)
+                           workers=workers, on_episode=on_episode, takeover=takeover, holds=holds)
     wall_s = time.perf_counter() - started_s
     recorded = [episode for episode in episodes if episode.path.exists()]
     console.print(f"{len(recorded)} episodes recorded ({len(episodes) - len(recorded)} failed), "

@@ -90,7 +90,7 @@ def open_training_data(folder: str | Path, config: ModelConfig, *,
                        control_smoothing_rows: int = TrainRecipe.control_smoothing_rows,
                        history_controls: str = TrainRecipe.history_controls,
                        target_rule: str = TrainRecipe.target_rule,
-                       steer_gain: float = TrainRecipe.steer_gain) -> TrainingData:
+                       steer_gain: float = TrainRecipe.steer_gain, keep_perturbed: bool = False) -> TrainingData:
     """A folder of recorded episodes (data.dataset.EpisodeDataset) as training data for ``config``'s model.
 
     The history is ``config.history_len`` steps ``history_dt_s`` apart; the labels are the model's
@@ -104,7 +104,7 @@ def open_training_data(folder: str | Path, config: ModelConfig, *,
                              num_waypoints=config.num_waypoints, waypoint_dt_s=config.waypoint_dt_s,
                              control_smoothing_rows=control_smoothing_rows, history_controls=history_controls,
                              target_rule=target_rule, steer_gain=steer_gain, num_path_points=config.num_path_points,
-                             path_spacing_m=config.path_spacing_m)
+                             path_spacing_m=config.path_spacing_m, keep_perturbed=keep_perturbed)
     manifest = dataset.manifest
     rig = RigConfig(CameraConfig(**manifest["rig"]["camera"]), LidarConfig(**manifest["rig"]["lidar"]),
                     BevConfig(**manifest["rig"]["bev"]))

@@ -47,6 +47,7 @@ class TrainRecipe:
     val_fraction: float = 0.1  # share of the episodes held out
     seed: int = 0
     init_from: str = ""  # a checkpoint whose weights start the run (fine-tuning); "" starts fresh
+    light_head_only: bool = False  # fine-tune the light head alone on every frame (perturbed ones too), rest frozen
     # what the samples are and how they are drawn
     eventful_weight: float = 0.0  # extra sampling weight of eventful samples (data.eventful); 0: a plain shuffle
     history_dropout: float = 0.0  # share of training samples whose history controls are zeroed (drop_history_controls)
@@ -79,6 +80,8 @@ class TrainRecipe:
                 and 0 <= self.final_lr_fraction <= 1 and 0 <= self.warmup_fraction < 1):
             raise ConfigError("need lr > 0, weight_decay >= 0, grad_clip_norm > 0, final_lr_fraction in [0, 1] "
                              "and warmup_fraction in [0, 1)")
+        if self.light_head_only and not (self.init_from and self.light_weight > 0):
+            raise ConfigError("light_head_only fine-tunes a light head: it needs init_from and light_weight > 0")
         if not self.steer_gain > 0:
             raise ConfigError(f"steer_gain must be positive, got {self.steer_gain}")
 
@@ -98,7 +101,7 @@ class TrainRecipe:
         """How the samples are built: the keyword options of open_training_data (and EpisodeDataset)."""
         return {"history_dt_s": self.history_dt_s, "control_smoothing_rows": self.control_smoothing_rows,
                 "history_controls": self.history_controls, "target_rule": self.target_rule,
-                "steer_gain": self.steer_gain}
+                "steer_gain": self.steer_gain, "keep_perturbed": self.light_head_only}
 
     def replace(self, **changes: Any) -> TrainRecipe:
         return dataclasses.replace(self, **changes)

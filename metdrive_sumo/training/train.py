@@ -2,7 +2,7 @@
 validation on held-out episodes.
 
 Every epoch writes ``last.pt`` (weights + optimizer + scheduler + metrics history: enough to
-resume), ``best.pt`` when the validation ADE improves, ``train_log.csv`` and ``loss_curve.png``
+resume), ``best.pt`` when the validation ADE (light loss, when the light head alone trains) improves, ``train_log.csv`` and ``loss_curve.png``
 into the output folder, all atomically. Checkpoints carry the model config, the dataset's input
 spec (sensor preset, history stride) and manifest hash, the recipe (under ``settings``) and the code revision.
 
@@ -133,7 +133,8 @@ def _train(data: TrainingData, out_dir: Path, recipe: TrainRecipe, resume: bool,
                    "train_samples_per_s": steps_per_epoch * recipe.batch_size / train_s,
                    "epoch_s": time.perf_counter() - started_s}
             history.append(row)
-            _save_epoch(out_dir, model, optimizer, scheduler, history, provenance)
+            _save_epoch(out_dir, model, optimizer, scheduler, history, provenance,
+                        "val_light" if recipe.light_head_only else "val_ade_m")
             if epoch + 1 == end_epoch or time.perf_counter() - plotted_s >= PLOT_EVERY_S:
                 write_loss_curve(out_dir / LOSS_PNG, history, f"{recipe.variant} ({recipe.preset})")
                 plotted_s = time.perf_counter()
@@ -153,7 +154,11 @@ def _fresh_run(config: ModelConfig, recipe: TrainRecipe, steps_per_epoch: int) -
         if not config.same_network(start_config):
             raise CheckpointError(f"cannot start from {recipe.init_from}: its network differs from these settings")
         model.load_state_dict(start.state_dict())
-    optimizer = torch.optim.AdamW(model.parameters(), lr=recipe.lr, weight_decay=recipe.weight_decay)
+    trained = model.parameters()
+    if recipe.light_head_only:  # the recipe checked that the model has a light head and starts from weights
+        model.requires_grad_(False)
+        trained = model.perception.light_head.requires_grad_(True).parameters()
+    optimizer = torch.optim.AdamW(trained, lr=recipe.lr, weight_decay=recipe.weight_decay)
     total_steps = recipe.epochs * steps_per_epoch
     schedule = functools.partial(lr_factor, total_steps=total_steps, final_fraction=recipe.final_lr_fraction,
                                  warmup_steps=round(recipe.warmup_fraction * total_steps))
@@ -205,7 +210,7 @@ def drop_history_controls(batch: dict[str, torch.Tensor], probability: float) ->
 def _train_epoch(model: METDrive, loader: DataLoader, optimizer: torch.optim.Optimizer,
                  scheduler: torch.optim.lr_scheduler.LRScheduler, recipe: TrainRecipe, rig: RigConfig,
                  on_step: Any) -> dict[str, float]:
-    model.train()
+    model.train(not recipe.light_head_only)  # frozen layers keep their BatchNorm statistics
     sums, count = {f"train_{name}": 0.0 for name in TRAIN_LOSSES}, 0
     for step, batch in enumerate(loader):
         batch = shift_viewpoints(batch, rig, recipe.viewpoint)
@@ -251,10 +256,10 @@ def evaluate(model: METDrive, loader: DataLoader) -> dict[str, float]:
 
 def _save_epoch(out_dir: Path, model: METDrive, optimizer: torch.optim.Optimizer,
                 scheduler: torch.optim.lr_scheduler.LRScheduler, history: list[dict[str, float]],
-                provenance: dict[str, Any]) -> None:
+                provenance: dict[str, Any], best_by: str) -> None:
     row = history[-1]
     extra = {**provenance, "epoch": int(row["epoch"]), "metrics": row}
-    if row["val_ade_m"] <= min(r["val_ade_m"] for r in history):
+    if row[best_by] <= min(r[best_by] for r in history):
         save_checkpoint(out_dir / BEST, model, model.config, extra)
     state = {"optimizer": _string_keys(optimizer.state_dict()), "scheduler": scheduler.state_dict(), "history": history}
     save_checkpoint(out_dir / LAST, model, model.config, {**extra, "training_state": state})
