@@ -73,17 +73,19 @@ class GreenHoldAgent:
     def act(self, snapshot: Snapshot) -> Control:
         control = self.inner.act(snapshot)  # the inner agent keeps its own state current on every step
         light = snapshot.ego_light
-        if light is None or (light.tls_id, light.link_index) != self._light:
+        if (None if light is None else (light.tls_id, light.link_index)) != self._light:
             self._plan(light)
         green = light is not None and light.state in GREEN_LETTERS
-        if not self.holding and green and self._trigger_m is not None and 0 <= light.distance_m <= self._trigger_m:
+        standing = snapshot.ego.speed_mps < STANDING_MPS
+        if not self.holding and green and self._trigger_m is not None and \
+                0 <= light.distance_m <= (self.config.distance_m[1] if standing else self._trigger_m):
             self.holding, self._trigger_m = True, None
             self._standing_left = max(1, round(self._rng.uniform(*self.config.hold_s) * self.policy_hz))
         if self.holding and (not green or self._standing_left == 0):
             self.holding = False
         if not self.holding:
             return control
-        if snapshot.ego.speed_mps < STANDING_MPS:
+        if standing:
             self._standing_left -= 1
         return Control(control.steer, 0.0, 1.0)
 
