@@ -3,10 +3,10 @@
 A car that stands close to a light has, in plain expert driving, almost always stopped for a red, so a
 light head learns "standing at the line" as red and a learned agent may then wait through a whole
 green. With holds on, the wrapped agent brakes to a stop at a seeded share of the green lights on its
-route, at a seeded distance before the line (or as soon as a light turns green while it stands), and
-waits a seeded time before the inner agent drives on. The held frames are flagged ``perturbed``: no
-trajectory label ever shows the hold, while the light labels of those frames (green: no hazard) stay
-true, and the departure afterwards is the inner agent's own.
+route, at a seeded distance before the line (or as soon as the light is green while it stands within
+reach of the line, as after a red), and waits a seeded time before the inner agent drives on. The
+held frames are flagged ``perturbed``: no trajectory label ever shows the hold, while the light labels
+of those frames (green: no hazard) stay true, and the departure afterwards is the inner agent's own.
 """
 
 from __future__ import annotations
