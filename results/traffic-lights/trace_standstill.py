@@ -4,7 +4,7 @@ clear-way cone of branch ``light-gate``'s agents.safety (30 m, 35 degrees of the
 40 degrees, to show what is just outside it) with their distance, bearing (left positive) and speed.
 
     python results/traffic-lights/trace_standstill.py FAMILY EPISODE_ID CHECKPOINT \
-        [--seed 0] [--light-threshold P]
+        [--seed 0] [--light-threshold P] [--backend onnxruntime]
 
 for example ``turn-right-pedestrians turn-right-pedestrians-town03-1 CK`` (the seed-0 stall of
 results/traffic-lights/README.md).
@@ -65,12 +65,14 @@ def main() -> None:
     parser.add_argument("checkpoint")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--light-threshold", type=float, default=AgentSpec.light_threshold)
+    parser.add_argument("--backend", default=AgentSpec.backend, help="the study's runs used onnxruntime")
     args = parser.parse_args()
     jobs = study_jobs("scenarios/traffic_lights.toml", episodes=20, seed=args.seed, families=[args.family])
     job = next((j for j in jobs if j.route.route_id == args.episode), None)
     if job is None:
         parser.error(f"no episode {args.episode!r} in family {args.family!r} at seed {args.seed}")
-    agent = make_agent(AgentSpec("metdrive", args.checkpoint, light_threshold=args.light_threshold))
+    agent = make_agent(AgentSpec("metdrive", args.checkpoint, light_threshold=args.light_threshold,
+                                 backend=args.backend))
     trace = StandstillTrace(agent)
     record, encounters = run_study_job(job, agent, [trace])
     print(record.status, "|", "; ".join(f"{e.tls_id}: {e.verdict().kind}" for e in encounters))
