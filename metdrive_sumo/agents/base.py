@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Protocol
 
+import numpy as np
 import sumolib
 
 from metdrive_sumo.types import Control, Route, Snapshot
@@ -19,3 +20,19 @@ class Agent(Protocol):
 
     def act(self, snapshot: Snapshot) -> Control:
         """Choose the controls for the next policy period."""
+
+
+class AgentWrapper:
+    """Base of an agent that alters another's controls: the inner agent's waypoints and checkpoint show
+    through (the recorder asks for both)."""
+
+    def __init__(self, inner: Agent) -> None:
+        self.inner = inner
+
+    @property
+    def last_waypoints(self) -> np.ndarray | None:
+        return getattr(self.inner, "last_waypoints", None)
+
+    @property
+    def checkpoint(self) -> str:
+        return getattr(self.inner, "checkpoint", "")

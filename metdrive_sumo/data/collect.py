@@ -26,7 +26,7 @@ from typing import Callable
 import numpy as np
 import sumolib
 
-from metdrive_sumo.agents.base import Agent
+from metdrive_sumo.agents.base import Agent, AgentWrapper
 from metdrive_sumo.data.holds import GreenHoldAgent, HoldConfig
 from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.evaluation.pool import death_reason, reap, start_worker_process
@@ -62,7 +62,7 @@ class PerturbationConfig:
             raise ConfigError("perturbation duration_s and steer_offset must be ordered (low, high) ranges")
 
 
-class PerturbedAgent:
+class PerturbedAgent(AgentWrapper):
     """Wraps an agent and adds seeded steering bursts to the controls it returns.
 
     ``perturbed`` tells whether the last returned control was perturbed or the burst is still settling.
@@ -70,16 +70,12 @@ class PerturbedAgent:
 
     def __init__(self, inner: Agent, seed: int, config: PerturbationConfig = PerturbationConfig(),
                  policy_hz: float = 10.0) -> None:
-        self.inner = inner
+        super().__init__(inner)
         self.name = f"{inner.name}+perturbed"
         self.config = config
         self.seed = seed
         self.policy_hz = policy_hz
         self.perturbed = False
-
-    @property
-    def last_waypoints(self) -> np.ndarray | None:
-        return getattr(self.inner, "last_waypoints", None)
 
     def reset(self, net: sumolib.net.Net, route: Route) -> None:
         self.inner.reset(net, route)

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 import sumolib
 
-from metdrive_sumo.agents.base import Agent
+from metdrive_sumo.agents.base import Agent, AgentWrapper
 from metdrive_sumo.data.features import LIGHT_HAZARD_RANGE_M
 from metdrive_sumo.errors import ConfigError
 from metdrive_sumo.types import GREEN_LETTERS, STANDING_MPS, Control, LightInfo, Route, Snapshot
@@ -37,7 +37,7 @@ class HoldConfig:
             raise ConfigError("hold distance_m and hold_s must be ordered (low, high) ranges, hold_s positive")
 
 
-class GreenHoldAgent:
+class GreenHoldAgent(AgentWrapper):
     """Wraps an agent; brakes to a stop and stands at seeded green lights (see the module docstring).
 
     ``perturbed`` is true from the first braking step to the end of the hold, and whenever the inner
@@ -45,7 +45,7 @@ class GreenHoldAgent:
     """
 
     def __init__(self, inner: Agent, seed: int, config: HoldConfig = HoldConfig(), policy_hz: float = 10.0) -> None:
-        self.inner = inner
+        super().__init__(inner)
         self.name = f"{inner.name}+holds"
         self.config, self.seed, self.policy_hz = config, seed, policy_hz
         self.holding = False
@@ -53,14 +53,6 @@ class GreenHoldAgent:
     @property
     def perturbed(self) -> bool:
         return self.holding or bool(getattr(self.inner, "perturbed", False))
-
-    @property
-    def checkpoint(self) -> str | None:
-        return getattr(self.inner, "checkpoint", None)
-
-    @property
-    def last_waypoints(self) -> np.ndarray | None:
-        return getattr(self.inner, "last_waypoints", None)
 
     def reset(self, net: sumolib.net.Net, route: Route) -> None:
         self.inner.reset(net, route)

@@ -2,9 +2,10 @@
 validation on held-out episodes.
 
 Every epoch writes ``last.pt`` (weights + optimizer + scheduler + metrics history: enough to
-resume), ``best.pt`` when the validation ADE (light loss, when the light head alone trains) improves, ``train_log.csv`` and ``loss_curve.png``
-into the output folder, all atomically. Checkpoints carry the model config, the dataset's input
-spec (sensor preset, history stride) and manifest hash, the recipe (under ``settings``) and the code revision.
+resume), ``best.pt`` when the validation ADE (the light loss, when the light head alone trains)
+improves, ``train_log.csv`` and ``loss_curve.png`` into the output folder, all atomically.
+Checkpoints carry the model config, the dataset's input spec (sensor preset, history stride) and
+manifest hash, the recipe (under ``settings``) and the code revision.
 
 Reproducibility: the weights are initialised from ``seed``; epoch e shuffles with, and reseeds
 torch's global generator (dropout, loader workers) from, ``(seed, e)``. The random state at an
