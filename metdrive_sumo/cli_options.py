@@ -88,7 +88,7 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
                              "(default: on; it raised the shipped agent's held-out DS from 75.6 to 81.6)")
     add_backend_option(parser)
     add_start_speed_option(parser)
-    add_light_threshold_option(parser)
+    add_light_threshold_options(parser)
 
 
 def add_backend_option(parser: argparse.ArgumentParser) -> None:
@@ -113,15 +113,24 @@ def probability(text: str) -> float:
     return value
 
 
-def add_light_threshold_option(parser: argparse.ArgumentParser) -> None:
+def probability_or_zero(text: str) -> float:
+    return 0.0 if float(text) == 0 else probability(text)
+
+
+def add_light_threshold_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--light-threshold", type=probability, default=AgentSpec.light_threshold, metavar="P",
                         help="a learned agent with a light head stops while the head's probability of a light to "
                              f"stop for is above P (default {AgentSpec.light_threshold:g})")
+    parser.add_argument("--clear-light-threshold", type=probability_or_zero,
+                        default=AgentSpec.clear_light_threshold, metavar="P",
+                        help="a learned agent with a light head, standing, starts off after 2 s instead of 55 s "
+                             "while the head's probability is below P and nothing is in its corridor (default "
+                             f"{AgentSpec.clear_light_threshold:g}; 0: never)")
 
 
 def agent_spec(args: argparse.Namespace) -> AgentSpec:
     return AgentSpec(args.agent, args.checkpoint, args.safety, args.aim_index, args.lidar_brake, tuple(args.ensemble),
-                     args.backend, args.start_speed_mps, args.light_threshold)
+                     args.backend, args.start_speed_mps, args.light_threshold, args.clear_light_threshold)
 
 
 def add_traffic_options(parser: argparse.ArgumentParser) -> None:

@@ -149,3 +149,34 @@ def test_the_light_threshold_decides_which_predicted_lights_stop_the_agent(
         run_route(RouteJob(net="town02", seed=1, route_length_m=200.0, traffic="empty"), agent, [log])
     assert float(agent.last_outputs["light"][0]) == pytest.approx(0.7, abs=1e-5)
     assert all(r.safety_stop == stops for r in log.results)
+
+
+def standing_light_checkpoint(path: Path, light_prob: float) -> Path:
+    """A METDrive with a light head and no occupancy head whose waypoints stay at the ego (a standstill
+    prediction) and whose light head always says ``light_prob``."""
+    torch.manual_seed(0)
+    model = build_model("lite", light_weight=1.0)
+    with torch.no_grad():
+        model.decoder.output.weight.zero_()
+        model.decoder.output.bias.zero_()
+        model.perception.light_head.mlp[-1].weight.zero_()
+        model.perception.light_head.mlp[-1].bias.fill_(math.log(light_prob / (1 - light_prob)))
+    save_checkpoint(path, model, model.config, {INPUT_SPEC_KEY: InputSpec().to_dict()})
+    return path
+
+
+@pytest.mark.parametrize("light_prob, clear_light_threshold, creeps", [(0.1, 0.3, True), (0.5, 0.3, False),
+                                                                       (0.1, 0.0, False)])
+def test_standing_with_no_light_to_stop_for_and_an_empty_corridor_the_agent_creeps_off_after_2_s(
+        tmp_path: Path, light_prob: float, clear_light_threshold: float, creeps: bool) -> None:
+    """A light-head checkpoint whose network stays at a standstill (the halt at green) creeps off
+    after 2 s while its head is below `--clear-light-threshold` and LiDAR sees nothing ahead, not before."""
+    checkpoint = standing_light_checkpoint(tmp_path / "light.pt", light_prob)
+    agent = make_agent(AgentSpec("metdrive", checkpoint, clear_light_threshold=clear_light_threshold))
+    log = Results(agent, 80)  # 4 s of 0.05 s steps
+    with pytest.raises(EpisodeCut):
+        run_route(RouteJob(net="town02", seed=1, route_length_m=200.0, traffic="empty"), agent, [log])
+    creeping = [i for i, r in enumerate(log.results) if r.creeping]
+    assert bool(creeping) == creeps
+    if creeps:
+        assert creeping[0] * 0.05 >= 2.0

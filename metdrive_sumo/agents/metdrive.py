@@ -28,7 +28,7 @@ from __future__ import annotations
 import logging
 import time
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -227,20 +227,31 @@ class MetDriveAgent:
     def _safety_rules(self, outputs: dict[str, torch.Tensor], waypoints: np.ndarray, ego: EgoState,
                       lidar_xyzi: np.ndarray) -> tuple[bool, bool, bool]:
         """(a light to stop for, an obstacle in the corridor, the way clear to start off) as the auxiliary
-        heads predict them; the way is clear only for a model with both heads. Standing, the corridor
-        runs straight on for the margin only: the standing waypoints do not show the turn, and a
-        creep that meets an obstacle brakes for it."""
+        heads predict them (agents.safety); the way is clear only to a standing model with a light head
+        and something that watches the corridor (the occupancy head or the LiDAR brake). Standing, the
+        corridor runs straight on: the standing waypoints do not show the turn, and a creep that meets
+        an obstacle brakes for it."""
         if not self.safety or not np.isfinite(waypoints).all():
             return False, False, False
         c = self.safety_config
-        light_stop = "light" in outputs and float(outputs["light"][0]) > c.light_threshold
-        lidar, bev = self.rig_config.lidar, self.rig_config.bev
-        if "occupancy" not in outputs:
-            obstacle = self.lidar_brake and lidar_obstacle_in_corridor(lidar_xyzi, waypoints, ego.speed_mps,
-                                                                       ego.length_m, lidar, c)
-            return light_stop, obstacle, False
-        corridor = corridor_mask(waypoints, ego.speed_mps, ego.length_m, lidar, bev, c)
-        obstacle = obstacle_in_corridor(outputs["occupancy"][0, 0].numpy(), corridor,
-                                        lidar_evidence(lidar_xyzi, lidar, bev, c), c)
-        clear = "light" in outputs and not light_stop and not obstacle
+        light_prob = float(outputs["light"][0]) if "light" in outputs else None
+        light_stop = light_prob is not None and light_prob > c.light_threshold
+        obstacle = self._obstacle(outputs, waypoints, ego, lidar_xyzi, c)
+        may_clear = (light_prob is not None and light_prob < c.clear_light_threshold and not obstacle
+                     and ego.speed_mps < self._controller.config.stopped_speed_mps
+                     and ("occupancy" in outputs or self.lidar_brake))
+        clear = may_clear and not self._obstacle(outputs, waypoints, ego, lidar_xyzi,
+                                                 replace(c, margin_m=c.clear_ahead_m))
         return light_stop, obstacle, clear
+
+    def _obstacle(self, outputs: dict[str, torch.Tensor], waypoints: np.ndarray, ego: EgoState,
+                  lidar_xyzi: np.ndarray, c: SafetyConfig) -> bool:
+        """A road user in the corridor of ``c``: occupancy the LiDAR confirms, or without that head
+        LiDAR returns (the LiDAR brake, when on)."""
+        lidar, bev = self.rig_config.lidar, self.rig_config.bev
+        if "occupancy" in outputs:
+            corridor = corridor_mask(waypoints, ego.speed_mps, ego.length_m, lidar, bev, c)
+            return obstacle_in_corridor(outputs["occupancy"][0, 0].numpy(), corridor,
+                                        lidar_evidence(lidar_xyzi, lidar, bev, c), c)
+        return self.lidar_brake and lidar_obstacle_in_corridor(lidar_xyzi, waypoints, ego.speed_mps, ego.length_m,
+                                                               lidar, c)

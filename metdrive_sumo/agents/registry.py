@@ -37,6 +37,7 @@ class AgentSpec:
     backend: str = "torch"  # what runs a learned agent's network: one of BACKENDS (outputs within 1e-5 of torch's)
     start_speed_mps: float = ControllerConfig.start_speed_mps  # a learned agent, once stopped, starts at (control.pid)
     light_threshold: float = SafetyConfig.light_threshold  # a light head's probability that stops it (agents.safety)
+    clear_light_threshold: float = SafetyConfig.clear_light_threshold  # ... below which it may start off
 
 
 def make_agent(spec: AgentSpec) -> Agent:
@@ -47,8 +48,9 @@ def make_agent(spec: AgentSpec) -> Agent:
     if spec.name == "expert":
         if (spec.checkpoint is not None or spec.ensemble or spec.backend != "torch"
                 or spec.start_speed_mps != AgentSpec.start_speed_mps
-                or spec.light_threshold != AgentSpec.light_threshold):
-            raise UserError("the expert agent takes no checkpoint, backend, start speed or light threshold")
+                or spec.light_threshold != AgentSpec.light_threshold
+                or spec.clear_light_threshold != AgentSpec.clear_light_threshold):
+            raise UserError("the expert agent takes no checkpoint, backend, start speed or light thresholds")
         from metdrive_sumo.agents.expert import ExpertAgent
 
         return ExpertAgent()
@@ -59,5 +61,6 @@ def make_agent(spec: AgentSpec) -> Agent:
         return MetDriveAgent(checkpoint, name=spec.name, safety=spec.safety, aim_index=spec.aim_index,
                              lidar_brake=spec.lidar_brake, ensemble=spec.ensemble, backend=spec.backend,
                              start_speed_mps=spec.start_speed_mps,
-                             safety_config=SafetyConfig(light_threshold=spec.light_threshold))
+                             safety_config=SafetyConfig(light_threshold=spec.light_threshold,
+                                                        clear_light_threshold=spec.clear_light_threshold))
     raise UserError(f"unknown agent {spec.name!r} (known: {', '.join(AGENTS)})")

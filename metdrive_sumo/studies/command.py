@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 from metdrive_sumo.agents.registry import AGENTS, DEFAULT_CHECKPOINTS
-from metdrive_sumo.cli_options import (UsageError, add_backend_option, add_command, add_light_threshold_option,
+from metdrive_sumo.cli_options import (UsageError, add_backend_option, add_command, add_light_threshold_options,
                                        add_start_speed_option, positive_int)
 
 STUDY_FILES = {"traffic-lights": Path(__file__).resolve().parents[2] / "scenarios" / "traffic_lights.toml"}
@@ -30,7 +30,7 @@ def add_study_parser(commands: argparse._SubParsersAction) -> None:
                        help="a learned agent's weights (default: the shipped ones)")
     add_backend_option(study)
     add_start_speed_option(study)
-    add_light_threshold_option(study)
+    add_light_threshold_options(study)
     study.add_argument("--families", nargs="+", metavar="NAME", help="only these families (default: all)")
     study.add_argument("--episodes", type=positive_int, metavar="N",
                        help="episodes per family, rotating over its towns and seeds (default: towns x seeds)")
@@ -79,7 +79,7 @@ def study_command(args: argparse.Namespace) -> None:
     checkpoints = parse_checkpoints(args.checkpoint, agents)
     specs = [AgentSpec(name, checkpoints.get(name)) if name == "expert" else
              AgentSpec(name, checkpoints.get(name), backend=args.backend, start_speed_mps=args.start_speed_mps,
-                       light_threshold=args.light_threshold)
+                       light_threshold=args.light_threshold, clear_light_threshold=args.clear_light_threshold)
              for name in agents]
     for spec in specs:
         make_agent(spec)  # a bad agent or checkpoint fails here, before any episode

@@ -118,6 +118,8 @@ def run_command(job: Job, agent: dict) -> str:
     words += [f"--start-speed {spec.start_speed_mps:g}"] if spec.start_speed_mps else []
     if spec.light_threshold != AgentSpec.light_threshold:
         words.append(f"--light-threshold {spec.light_threshold:g}")
+    if spec.clear_light_threshold != AgentSpec.clear_light_threshold:
+        words.append(f"--clear-light-threshold {spec.clear_light_threshold:g}")
     words.append(f"--aim-index {spec.aim_index:g} --quiet --record {route.route_id}-rep{job.repetition}.mcap")
     return " ".join(words)
 
