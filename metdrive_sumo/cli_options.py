@@ -124,8 +124,9 @@ def add_light_threshold_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--clear-light-threshold", type=probability_or_zero,
                         default=AgentSpec.clear_light_threshold, metavar="P",
                         help="a learned agent with a light head, standing, starts off after 2 s instead of 55 s "
-                             "while the head's probability is below P and nothing is in its corridor (default "
-                             f"{AgentSpec.clear_light_threshold:g}; 0: never)")
+                             "while the head's probability is below P and nothing is within 10 m in its corridor "
+                             f"(default {AgentSpec.clear_light_threshold:g}: never; 0.3 ended every staged stall "
+                             "at green of a fine-tuned head, results/traffic-lights)")
 
 
 def agent_spec(args: argparse.Namespace) -> AgentSpec:

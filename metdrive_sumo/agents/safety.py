@@ -15,13 +15,15 @@ ahead. The controller brakes fully when
 - the light probability is above ``light_threshold``; that also holds back the creep rule (which
   then reports ``creep_blocked``), as TransFuser's LiDAR box does.
 
-Standing, the way counts as clear to start off (the controller's creep after 2 s instead of 55 s,
-:mod:`metdrive_sumo.control.pid`) when the light probability is below ``clear_light_threshold`` and
-nothing is in the corridor to ``clear_ahead_m`` before the bumper (the verdicts' clear way, so that
-a creep does not shuffle up a queue): the occupancy head's confirmed cells, or, for a checkpoint
-without one, the LiDAR brake's returns. The threshold lies well below the lowest reading of a light-head
-checkpoint standing first in line at a red light on the validation split (0.63): a creep must never
-start at a red.
+Standing, the way counts as clear to start off (the controller's creep after 2 s standing instead of
+55 s, :mod:`metdrive_sumo.control.pid`) when the light probability is below ``clear_light_threshold``
+and nothing is in the corridor to ``clear_ahead_m`` before the bumper (the verdicts' clear way, so
+that a creep does not shuffle up a queue): the occupancy head's confirmed cells, or, for a checkpoint
+without one, the LiDAR brake's returns. Off by default (0): the 2 s count from the standstill, not
+from the clear way, so after a red the creep starts the car the moment the light turns green, even
+where the network would still yield (results/traffic-lights, "A clear way to start off"). 0.3 lies
+well below the lowest reading of the fine-tuned light head standing first in line at a red light on
+the validation split (0.63): a creep must never start at a red.
 
 Everything here reads the network's outputs only, never the simulator's ground truth.
 """
@@ -41,7 +43,7 @@ from metdrive_sumo.sensors.lidar import LidarConfig
 class SafetyConfig:
     occupancy_threshold: float = 0.5
     light_threshold: float = 0.8  # chosen on the validation routes (results/lite-checkpoints/log.md)
-    clear_light_threshold: float = 0.3  # below it, and with nothing in the corridor, the way is clear to start off
+    clear_light_threshold: float = 0.0  # below it, and with nothing in the corridor, the way is clear (0: never)
     clear_ahead_m: float = 10.0  # standing, the corridor that must be empty to start off, from the front bumper
     corridor_half_width_m: float = 1.2  # from the path's centre line
     margin_m: float = 2.5  # beyond the braking distance, from the front bumper
