@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, NoReturn
 
@@ -114,7 +115,15 @@ def probability(text: str) -> float:
 
 
 def probability_or_zero(text: str) -> float:
-    return 0.0 if float(text) == 0 else probability(text)
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if value == 0:
+        return 0.0
+    if not 0 < value < 1:
+        raise argparse.ArgumentTypeError(f"must be 0 or between 0 and 1, got {text}")
+    return value
 
 
 def add_light_threshold_options(parser: argparse.ArgumentParser) -> None:
